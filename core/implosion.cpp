@@ -1,9 +1,11 @@
 #include "core/implosion.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <nanoflann.hpp>
 
+#include "core/fold_repair.h"
 #include "core/node_normals.h"
 #include "core/surface_samples.h"
 
@@ -22,11 +24,16 @@ double meanEdgeLength(const NodeNeighbors& nb, const Points& x) {
 // surface facing away from the node (a thin wall passed through, the far side of a
 // concavity); then the first hit of the ray along the node's inward normal (spec §3).
 Eigen::Vector3d surfaceTarget(const SurfaceQuery& surface, const Eigen::Vector3d& x,
-                              const Eigen::Vector3d& normal, ClosestPoint* closest) {
+                              const Eigen::Vector3d& normal, ClosestPoint* closest,
+                              Eigen::Vector3d* target_normal = nullptr) {
   *closest = surface.closestPoint(x, normal);
+  if (target_normal) *target_normal = closest->normal;
   if (closest->normal.dot(normal) >= 0.0 || normal.isZero()) return closest->point;
   const RayHit hit = surface.castRay(x, -normal, 0.0, 4.0);
-  if (hit.hit && hit.normal.dot(normal) > 0.0) return hit.point;
+  if (hit.hit && hit.normal.dot(normal) > 0.0) {
+    if (target_normal) *target_normal = hit.normal;
+    return hit.point;
+  }
   return closest->point;
 }
 
@@ -101,16 +108,123 @@ void keepOrientation(const NodeNeighbors& nb, const Points& before, const Points
   }
 }
 
+// Moves that turn a node's normal against the surface under it start a fold: put the node's
+// neighbours (whose positions make its normal) and the node back where they were, until no
+// node newly opposes the surface. The surface normal at the new position stands for both.
+void keepAgreement(const NodeNeighbors& nb, const Points& before, const Points& before_normals,
+                   const Points& surface_normals, const std::vector<char>& bridging,
+                   Points& after) {
+  const int n = static_cast<int>(after.rows());
+  for (int pass = 0; pass < 4; ++pass) {
+    const Points normals = nodeNormals(nb, after);
+    std::vector<char> revert(n, 0);
+    bool any = false;
+    for (int i = 0; i < n; ++i) {
+      if (bridging[i]) continue;
+      const Eigen::Vector3d s = surface_normals.row(i);
+      if (normals.row(i).dot(s) >= 0.0 || before_normals.row(i).dot(s) < 0.0) continue;
+      revert[i] = 1;
+      for (int k = 0; k < 3; ++k) revert[nb(i, k)] = 1;
+      any = true;
+    }
+    if (!any) return;
+    for (int i = 0; i < n; ++i)
+      if (revert[i]) after.row(i) = before.row(i);
+  }
+}
+
 using NodeTree = nanoflann::KDTreeEigenMatrixAdaptor<Points, 3, nanoflann::metric_L2_Simple>;
 
-// Restricted Lloyd step on S: each node moves towards the centroid of the surface samples
-// nearest to it (its Voronoi cell on S), projected back onto S. This is what spreads nodes
-// evenly by area and pulls them onto protrusions that the closest-point force alone lets the
-// membrane cut off (a harmonic-like relaxation concentrates nodes on the body). A sample is
-// owned by the nearest of its 4 nearest nodes whose normal agrees with the sample's, so it is
-// never claimed across a thin wall. Nodes without samples follow their closest point.
-void lloydStep(const NodeNeighbors& nb, const SurfaceQuery& surface, const SurfaceSamples& samples,
-               const ImplosionOptions& o, const std::vector<char>& bridging, Points& x) {
+// Restricted Lloyd step on S, on TI's primal mesh G: the patch centres (G's vertices) move
+// to the centroids of their cells on S, and each node then sits at the projected centroid of
+// its three patch centres (its triangle of G). Lloyd on the nodes themselves fights TI's
+// graph: the stable Voronoi configuration of 3-connected generators is not a honeycomb, so
+// it distorts the lattice (on a fine sphere it moved nodes by half a spacing off TI and
+// spread CC_3 over 0.104..0.129); G is a triangulation, whose Lloyd optimum is the regular
+// lattice. The steps spread nodes evenly by area and pull them onto protrusions that the
+// closest-point force alone lets the membrane cut off. A sample is owned by the nearest of
+// its 4 nearest patch centres whose normal agrees with the sample's, so it is never claimed
+// across a thin wall; patches holding a bridging node stay where they are.
+void lloydStep(const TessellatedSphere& ti, const SurfaceQuery& surface,
+               const SurfaceSamples& samples, const ImplosionOptions& o,
+               const std::vector<char>& bridging, Points& x) {
+  const NodeNeighbors& nb = ti.neighbors;
+  const Points normals = nodeNormals(nb, x);
+  const int v = ti.patchCount();
+  Points centre(v, 3), centre_normal(v, 3);
+  std::vector<char> held(v, 0);
+#pragma omp parallel for schedule(static)
+  for (int p = 0; p < v; ++p) {
+    Eigen::Vector3d mean = Eigen::Vector3d::Zero(), normal = Eigen::Vector3d::Zero();
+    for (int node : ti.patches[p]) {
+      mean += x.row(node).transpose();
+      normal += normals.row(node).transpose();
+      held[p] = held[p] || bridging[node];
+    }
+    mean /= static_cast<double>(ti.patches[p].size());
+    if (normal.norm() > 0.0) normal.normalize();
+    ClosestPoint closest;
+    centre.row(p) = held[p] ? mean : surfaceTarget(surface, mean, normal, &closest);
+    centre_normal.row(p) = normal;
+  }
+  const NodeTree tree(3, std::cref(centre), 16);
+  const int m = static_cast<int>(samples.points.rows());
+  std::vector<int> owner(m, -1);
+#pragma omp parallel for schedule(static)
+  for (int k = 0; k < m; ++k) {
+    const double query[3] = {samples.points(k, 0), samples.points(k, 1), samples.points(k, 2)};
+    Eigen::Index index[4];
+    double d2[4];
+    const size_t found = tree.index->knnSearch(query, 4, index, d2);
+    for (size_t r = 0; r < found; ++r)
+      if (centre_normal.row(index[r]).dot(samples.normals.row(k)) > 0.0) {
+        owner[k] = static_cast<int>(index[r]);
+        break;
+      }
+  }
+  Points sum = Points::Zero(v, 3);
+  std::vector<double> weight(v, 0.0);
+  for (int k = 0; k < m; ++k)  // sequential: the sums do not depend on thread timing
+    if (owner[k] >= 0) {
+      sum.row(owner[k]) += samples.weights(k) * samples.points.row(k);
+      weight[owner[k]] += samples.weights(k);
+    }
+#pragma omp parallel for schedule(static)
+  for (int p = 0; p < v; ++p) {
+    if (held[p] || !(weight[p] > 0.0)) continue;
+    ClosestPoint closest;
+    const Eigen::Vector3d target = surfaceTarget(surface, sum.row(p).transpose() / weight[p],
+                                                 centre_normal.row(p).transpose(), &closest);
+    centre.row(p) += o.lloyd_weight * (target - centre.row(p).transpose()).transpose();
+  }
+  Points next = x;
+  Points surface_normals = normals;
+#pragma omp parallel for schedule(static)
+  for (int j = 0; j < ti.nodeCount(); ++j) {
+    if (bridging[j]) continue;
+    const auto tri = ti.primal.triangles.row(j);
+    const Eigen::Vector3d mean =
+        (centre.row(tri(0)) + centre.row(tri(1)) + centre.row(tri(2))).transpose() / 3.0;
+    ClosestPoint closest;
+    Eigen::Vector3d target_normal;
+    next.row(j) = surfaceTarget(surface, mean, normals.row(j).transpose(), &closest, &target_normal);
+    surface_normals.row(j) = target_normal;
+  }
+  keepOrientation(nb, x, normals, next);
+  keepAgreement(nb, x, normals, surface_normals, bridging, next);
+  x.swap(next);
+}
+
+// Restricted Lloyd step on S over the nodes themselves, for the coarse level: each node moves
+// towards the centroid of the surface samples nearest to it (its Voronoi cell on S). Cruder
+// than the primal step below (it distorts TI's lattice, which the finer levels' primal steps
+// undo), but far stronger at pulling nodes onto protrusions that the closest-point force
+// alone lets the membrane cut off, as a whole cell's samples pull its node. A sample is owned
+// by the nearest of its 4 nearest nodes whose normal agrees with the sample's, so it is never
+// claimed across a thin wall. Nodes without samples follow their closest point.
+void nodeLloydStep(const NodeNeighbors& nb, const SurfaceQuery& surface,
+                   const SurfaceSamples& samples, const ImplosionOptions& o,
+                   const std::vector<char>& bridging, Points& x) {
   const Points normals = nodeNormals(nb, x);
   const std::vector<double> area = nodeAreas(nb, x, o.area_exponent);
   const NodeTree tree(3, std::cref(x), 16);
@@ -130,11 +244,11 @@ void lloydStep(const NodeNeighbors& nb, const SurfaceQuery& surface, const Surfa
   }
   const int n = static_cast<int>(x.rows());
   Points sum = Points::Zero(n, 3);
-  std::vector<int> count(n, 0);
+  std::vector<double> weight(n, 0.0);
   for (int k = 0; k < m; ++k)  // sequential: the sums do not depend on thread timing
     if (owner[k] >= 0) {
-      sum.row(owner[k]) += samples.points.row(k);
-      ++count[owner[k]];
+      sum.row(owner[k]) += samples.weights(k) * samples.points.row(k);
+      weight[owner[k]] += samples.weights(k);
     }
   Points next(n, 3);
 #pragma omp parallel for schedule(static)
@@ -146,7 +260,7 @@ void lloydStep(const NodeNeighbors& nb, const SurfaceQuery& surface, const Surfa
     }
     ClosestPoint closest;
     const Eigen::Vector3d target =
-        count[i] > 0 ? surface.closestPoint(sum.row(i).transpose() / count[i]).point
+        weight[i] > 0.0 ? surface.closestPoint(sum.row(i).transpose() / weight[i]).point
                      : surfaceTarget(surface, xi, ni, &closest);
     Eigen::Vector3d lt, ln;
     umbrella(nb, x, area, i, ni, &lt, &ln);
@@ -165,6 +279,7 @@ void relaxOnSurface(const NodeNeighbors& nb, const SurfaceQuery& surface,
   const std::vector<double> area = nodeAreas(nb, x, o.area_exponent);
   const double cap = o.step_cap * meanEdgeLength(nb, x);
   Points next(x.rows(), 3);
+  Points surface_normals = normals;
 #pragma omp parallel for schedule(static)
   for (int i = 0; i < static_cast<int>(x.rows()); ++i) {
     const Eigen::Vector3d xi = x.row(i), ni = normals.row(i);
@@ -179,63 +294,79 @@ void relaxOnSurface(const NodeNeighbors& nb, const SurfaceQuery& surface,
     } else {
       const Eigen::Vector3d moved = xi + o.tangential_weight * lt;
       ClosestPoint closest;
-      next.row(i) = surfaceTarget(surface, moved, ni, &closest);
+      Eigen::Vector3d target_normal;
+      next.row(i) = surfaceTarget(surface, moved, ni, &closest, &target_normal);
+      surface_normals.row(i) = target_normal;
     }
   }
   keepOrientation(nb, x, normals, next);
+  keepAgreement(nb, x, normals, surface_normals, bridging, next);
   x.swap(next);
 }
 
-// Folded nodes (a node that crossed a neighbour's edge: its CCW neighbours turn clockwise
-// seen from outside) are untangled locally: the node and its ring move to the centroid of
-// their neighbours, projected onto S, which restores the ring's order where the ring itself
-// is sound. Returns the number of rounds used.
-int untangle(const NodeNeighbors& nb, const SurfaceQuery& surface, int max_rounds,
-             const std::vector<char>& bridging, Points& x) {
-  const int n = static_cast<int>(x.rows());
-  for (int round = 0; round < max_rounds; ++round) {
-    const Points normals = nodeNormals(nb, x);
-    std::vector<char> move(n, 0);
-    bool any = false;
-    for (int i = 0; i < n; ++i) {
-      if (bridging[i]) continue;
-      const Eigen::Vector3d ni = normals.row(i);
-      if (surface.closestPoint(x.row(i).transpose(), ni).normal.dot(ni) >= 0.0) continue;
-      any = true;
-      move[i] = 1;
-      for (int k = 0; k < 3; ++k) move[nb(i, k)] = !bridging[nb(i, k)];
+// The edges of S used by one triangle only: rims of holes. Entry [t][k] is edge k (corner k to
+// corner k + 1) of triangle t.
+std::vector<std::array<char, 3>> boundaryEdges(const TriangleMesh& mesh) {
+  const int nt = mesh.triangleCount();
+  std::vector<std::pair<std::pair<int, int>, int>> edges(3 * nt);
+  for (int t = 0; t < nt; ++t)
+    for (int k = 0; k < 3; ++k) {
+      const int a = mesh.triangles(t, k), b = mesh.triangles(t, (k + 1) % 3);
+      edges[3 * t + k] = {{std::min(a, b), std::max(a, b)}, 3 * t + k};
     }
-    if (!any) return round;
-    Points next = x;
-    const double h = meanEdgeLength(nb, x);
-    for (int i = 0; i < n; ++i) {
-      if (!move[i]) continue;
-      const Eigen::Vector3d c = (x.row(nb(i, 0)) + x.row(nb(i, 1)) + x.row(nb(i, 2))) / 3.0;
-      // Back onto S from the ring's centroid along the ring's own normal (the neighbours'
-      // mean), which stays on the ring's side of a thin wall where the closest point may not.
-      Eigen::Vector3d ring = Eigen::Vector3d::Zero();
-      for (int k = 0; k < 3; ++k) ring += normals.row(nb(i, k)).transpose();
-      next.row(i) = surface.closestPoint(c).point;
-      if (ring.norm() > 1e-12) {
-        ring.normalize();
-        const RayHit hit = surface.castRay(c + h * ring, -ring, 0.0, 2.0 * h);
-        if (hit.hit && hit.normal.dot(ring) > 0.0) next.row(i) = hit.point;
-      }
-    }
-    x.swap(next);
+  std::sort(edges.begin(), edges.end());
+  std::vector<std::array<char, 3>> boundary(nt, {0, 0, 0});
+  for (size_t e = 0; e < edges.size(); ++e) {
+    const bool single = (e == 0 || edges[e - 1].first != edges[e].first) &&
+                        (e + 1 == edges.size() || edges[e + 1].first != edges[e].first);
+    if (single) boundary[edges[e].second / 3][edges[e].second % 3] = 1;
   }
-  return max_rounds;
+  return boundary;
 }
 
-// Nodes farther from S than bridge_distance mean edge lengths.
-std::vector<char> farFromSurface(const NodeNeighbors& nb, const SurfaceQuery& surface,
-                                 const ImplosionOptions& o, const Points& x) {
-  const double bridge = o.bridge_distance * meanEdgeLength(nb, x);
-  std::vector<char> far(x.rows(), 0);
+// Whether the closest point `c` lies on a rim of S (a boundary edge): a node standing off S
+// there is over a hole.
+bool onRim(const TriangleMesh& mesh, const std::vector<std::array<char, 3>>& boundary,
+           const ClosestPoint& c) {
+  const std::array<char, 3>& rim = boundary[c.triangle];
+  if (!rim[0] && !rim[1] && !rim[2]) return false;
+  const auto tri = mesh.triangles.row(c.triangle);
+  const Eigen::Vector3d a = mesh.vertices.row(tri(0)), b = mesh.vertices.row(tri(1)),
+                        d = mesh.vertices.row(tri(2));
+  const Eigen::Vector3d corner[3] = {a, b, d};
+  for (int k = 0; k < 3; ++k) {
+    if (!rim[k]) continue;
+    const Eigen::Vector3d p = corner[k], q = corner[(k + 1) % 3];
+    const double t = std::clamp((c.point - p).dot(q - p) / std::max((q - p).squaredNorm(), 1e-300), 0.0, 1.0);
+    if ((p + t * (q - p) - c.point).norm() <= 1e-9 * (q - p).norm()) return true;
+  }
+  return false;
+}
+
+// Nodes that bridge a hole, a gap or a concavity instead of lying on S (issue: non-genus-zero
+// and open objects): farther from S than bridge_distance mean edge lengths; or off S by more
+// than on_surface_distance with their closest point on a rim of S (over a hole of an open
+// mesh); or, with `by_normal`, off S by that much with a normal that disagrees with S's at
+// their closest point by more than acos(bridge_cosine). The last two catch membranes across a
+// hole or a gap whose nodes are pulled close to its rim or wall: near S, but standing across
+// it. The normal test decides only at the end: after the coarse shrink, nodes on their way
+// into a concavity disagree with S too, and the finer levels bring them onto it.
+std::vector<char> bridgingNodes(const NodeNeighbors& nb, const SurfaceQuery& surface,
+                                const std::vector<std::array<char, 3>>& boundary,
+                                const ImplosionOptions& o, const Points& x, bool by_normal) {
+  const double h = meanEdgeLength(nb, x);
+  const Points normals = nodeNormals(nb, x);
+  std::vector<char> bridging(x.rows(), 0);
 #pragma omp parallel for schedule(static)
-  for (int i = 0; i < static_cast<int>(x.rows()); ++i)
-    far[i] = surface.closestPoint(x.row(i).transpose()).distance > bridge;
-  return far;
+  for (int i = 0; i < static_cast<int>(x.rows()); ++i) {
+    const Eigen::Vector3d n = normals.row(i);
+    const ClosestPoint c = surface.closestPoint(x.row(i).transpose(), n);
+    const bool off = c.distance > o.on_surface_distance * h;
+    bridging[i] = c.distance > o.bridge_distance * h ||
+                  (off && onRim(surface.mesh(), boundary, c)) ||
+                  (by_normal && off && c.normal.dot(n) < o.bridge_cosine);
+  }
+  return bridging;
 }
 
 // Refines a fitted level to the next: the centre child stays at its parent, corner children
@@ -260,7 +391,9 @@ Points refine(const TessellatedSphere& coarse, const Points& x_coarse) {
   return fine;
 }
 
-void measure(const TessellatedSphere& ti, const SurfaceQuery& surface, ImplosionResult& r) {
+}  // namespace
+
+void measureFit(const TessellatedSphere& ti, const SurfaceQuery& surface, ImplosionResult& r) {
   const int n = ti.nodeCount();
   const Points normals = nodeNormals(ti.neighbors, r.positions);
   r.node_distance.assign(n, 0.0);
@@ -270,7 +403,9 @@ void measure(const TessellatedSphere& ti, const SurfaceQuery& surface, Implosion
     const ClosestPoint c =
         surface.closestPoint(r.positions.row(i).transpose(), normals.row(i).transpose());
     r.node_distance[i] = c.distance;
-    r.folded[i] = c.normal.dot(normals.row(i).transpose()) < 0.0 ? 1 : 0;
+    // A bridging node is off the surface: its normal's disagreement is what makes it a bridge,
+    // not a fold (folds are of nodes on the surface).
+    r.folded[i] = !r.bridging[i] && c.normal.dot(normals.row(i).transpose()) < 0.0 ? 1 : 0;
   }
   FitQuality& q = r.quality;
   q.mean_distance = 0.0;
@@ -320,11 +455,8 @@ void measure(const TessellatedSphere& ti, const SurfaceQuery& surface, Implosion
   q.coverage_mean /= std::max(1, samples);
 }
 
-}  // namespace
-
 ImplosionResult implode(const std::vector<TessellatedSphere>& hierarchy,
-                        const SurfaceQuery& surface, const ImplosionOptions& o,
-                        const Points* coarse_start) {
+                        const SurfaceQuery& surface, const ImplosionOptions& o) {
   const int top = static_cast<int>(hierarchy.size()) - 1;
   const int first = std::min(top, o.coarse_level);
   ImplosionResult r;
@@ -334,9 +466,12 @@ ImplosionResult implode(const std::vector<TessellatedSphere>& hierarchy,
     // where most of the redistribution happens.
     if (steps <= 0) return;
     const SurfaceSamples samples =
-        sampleSurface(surface.mesh(), std::max(o.min_samples, o.samples_per_node * ti.nodeCount()));
+        evenSamples(surface.mesh(), std::max(o.min_samples, o.samples_per_node * ti.nodeCount()));
     for (int s = 0; s < steps; ++s)
-      lloydStep(ti.neighbors, surface, samples, o, r.bridging, r.positions);
+      if (ti.level == first)
+        nodeLloydStep(ti.neighbors, surface, samples, o, r.bridging, r.positions);
+      else
+        lloydStep(ti, surface, samples, o, r.bridging, r.positions);
     iterations += steps;
   };
 
@@ -344,20 +479,17 @@ ImplosionResult implode(const std::vector<TessellatedSphere>& hierarchy,
   // the final shape is decided by S, not by it. Nodes still far from S then bridge a hole or a
   // concavity: they keep deforming but are never projected, so the figures show the bridge.
   const TessellatedSphere& coarse = hierarchy[first];
-  if (coarse_start) {  // already on S (a spherical parameterisation): no shrink needed
-    r.positions = *coarse_start;
-  } else {
-    r.positions = o.start_radius * coarse.directions;
-    for (int s = 0; s < o.coarse_iterations; ++s) {
-      const double fade = 1.0 - static_cast<double>(s) / o.coarse_iterations;
-      deformStep(coarse.neighbors, surface, o, o.normal_weight * fade, r.positions);
-    }
-    iterations += o.coarse_iterations;
+  r.positions = o.start_radius * coarse.directions;
+  for (int s = 0; s < o.coarse_iterations; ++s) {
+    const double fade = 1.0 - static_cast<double>(s) / o.coarse_iterations;
+    deformStep(coarse.neighbors, surface, o, o.normal_weight * fade, r.positions);
   }
-  r.bridging = farFromSurface(coarse.neighbors, surface, o, r.positions);
+  iterations += o.coarse_iterations;
+  const std::vector<std::array<char, 3>> boundary = boundaryEdges(surface.mesh());
+  r.bridging = bridgingNodes(coarse.neighbors, surface, boundary, o, r.positions, false);
   spread(coarse, o.coarse_lloyd_iterations);
   // A fold left at one level would become four at the next: repair every level.
-  iterations += untangle(coarse.neighbors, surface, o.untangle_rounds, r.bridging, r.positions);
+  iterations += repairFolds(coarse.neighbors, surface, r.bridging, r.positions, o.fold_repair).rounds;
 
   // Finer levels start on the surface from the coarser fit: relax and project, then spread.
   for (int level = first + 1; level <= top; ++level) {
@@ -370,51 +502,22 @@ ImplosionResult implode(const std::vector<TessellatedSphere>& hierarchy,
       relaxOnSurface(ti.neighbors, surface, o, r.bridging, r.positions);
     iterations += o.level_iterations;
     spread(ti, o.lloyd_iterations);
-    iterations += untangle(ti.neighbors, surface, o.untangle_rounds, r.bridging, r.positions);
+    iterations += repairFolds(ti.neighbors, surface, r.bridging, r.positions, o.fold_repair).rounds;
   }
 
   // Bridging nodes that reached S after all rejoin it; then the final relax-and-project and
   // the local repair of folds.
   const TessellatedSphere& ti = hierarchy[top];
-  const std::vector<char> far = farFromSurface(ti.neighbors, surface, o, r.positions);
+  const std::vector<char> far = bridgingNodes(ti.neighbors, surface, boundary, o, r.positions, true);
   for (int i = 0; i < ti.nodeCount(); ++i) r.bridging[i] = r.bridging[i] && far[i];
   for (int s = 0; s < o.surface_iterations; ++s)
     relaxOnSurface(ti.neighbors, surface, o, r.bridging, r.positions);
   iterations += o.surface_iterations;
-  iterations += untangle(ti.neighbors, surface, o.untangle_rounds, r.bridging, r.positions);
+  iterations += repairFolds(ti.neighbors, surface, r.bridging, r.positions, o.fold_repair).rounds;
 
-  measure(ti, surface, r);
+  measureFit(ti, surface, r);
   r.quality.iterations = iterations;
   return r;
-}
-
-Points pullBackDirections(const TriangleMesh& mesh, const Points& sphere_positions,
-                          const Points& directions) {
-  TriangleMesh image = mesh;
-  image.vertices = sphere_positions;
-  const SurfaceQuery query(image);
-  Points out(directions.rows(), 3);
-  for (int j = 0; j < directions.rows(); ++j) {
-    const Eigen::Vector3d u = directions.row(j);
-    const RayHit hit = query.castRay(Eigen::Vector3d::Zero(), u, 0.0, 2.0);
-    const int t = hit.hit ? hit.triangle : query.closestPoint(u).triangle;
-    // Barycentric coordinates of the hit in the image triangle carry over to S.
-    const auto tri = mesh.triangles.row(t);
-    const Eigen::Vector3d a = sphere_positions.row(tri(0)), b = sphere_positions.row(tri(1)),
-                          c = sphere_positions.row(tri(2));
-    const Eigen::Vector3d p = hit.hit ? hit.point : closestPointOnTriangle(u, a, b, c);
-    const Eigen::Vector3d n = (b - a).cross(c - a);
-    const double area = n.squaredNorm();
-    double wa = 1.0 / 3, wb = 1.0 / 3, wc = 1.0 / 3;
-    if (area > 0) {
-      wa = (c - b).cross(p - b).dot(n) / area;
-      wb = (a - c).cross(p - c).dot(n) / area;
-      wc = 1.0 - wa - wb;
-    }
-    out.row(j) = wa * mesh.vertices.row(tri(0)) + wb * mesh.vertices.row(tri(1)) +
-                 wc * mesh.vertices.row(tri(2));
-  }
-  return out;
 }
 
 bool betterFit(const FitQuality& a, const FitQuality& b) {

@@ -3,6 +3,7 @@
 
 #include <vector>
 
+#include "core/fold_repair.h"
 #include "core/surface_query.h"
 #include "core/tessellated_sphere.h"
 
@@ -22,11 +23,15 @@ struct ImplosionOptions {
   double normal_weight = 0.1;      ///< weight of the normal smoothing (resists spikes)
   double area_exponent = 0.5;      ///< relaxation weights: neighbour area^exponent (0: uniform)
   double bridge_distance = 0.5;    ///< a node farther than this from S after the fit bridges
+  /// A node off S by more than this whose normal disagrees with S's at its closest point
+  /// (cosine below bridge_cosine) bridges too: a membrane across a hole, near its rim.
+  double on_surface_distance = 0.05;
+  double bridge_cosine = 0.5;      ///< cosine of the largest normal disagreement of a node on S
   int coarse_lloyd_iterations = 30;   ///< restricted Lloyd iterations on S at the coarse level
   int lloyd_iterations = 3;        ///< restricted Lloyd iterations on S at each finer level
   double lloyd_weight = 0.7;       ///< step towards the centroid of the node's cell on S
   double lloyd_regularization = 0.1;  ///< tangential relaxation during Lloyd (keeps order)
-  int untangle_rounds = 30;        ///< local repair rounds for folded nodes after the fit
+  FoldRepairOptions fold_repair;   ///< the repair of folds after each level
   int samples_per_node = 8;        ///< surface samples for Lloyd, per node of the top level
   int min_samples = 2000;         ///< and at least this many
 };
@@ -55,17 +60,13 @@ struct ImplosionResult {
 };
 
 /// Fits `hierarchy.back()` onto the surface of `surface` (a mesh in the unit frame), coarse to
-/// fine through the levels of `hierarchy`. `coarse_start`, if given, places the coarse level's
-/// nodes (on S) instead of shrinking the enclosing sphere.
+/// fine through the levels of `hierarchy`.
 ImplosionResult implode(const std::vector<TessellatedSphere>& hierarchy,
-                        const SurfaceQuery& surface, const ImplosionOptions& options = {},
-                        const Points* coarse_start = nullptr);
+                        const SurfaceQuery& surface, const ImplosionOptions& options = {});
 
-/// Where the spherical parameterisation `sphere_positions` of `mesh` (vertex i of the mesh on
-/// the unit sphere, a bijection) sends each direction of `directions`: the point of the mesh
-/// whose image it is. Directions whose ray misses the image get their closest mesh vertex.
-Points pullBackDirections(const TriangleMesh& mesh, const Points& sphere_positions,
-                          const Points& directions);
+/// Measures the fit `r.positions` of `ti` onto `surface`: fills r.node_distance, r.folded
+/// and r.quality except iterations (r.bridging must be set).
+void measureFit(const TessellatedSphere& ti, const SurfaceQuery& surface, ImplosionResult& r);
 
 /// Keeps the better of two fits: fewer folded nodes, then fewer bridging, then coverage.
 bool betterFit(const FitQuality& a, const FitQuality& b);

@@ -7,6 +7,7 @@
 #include "core/cone_curvature.h"
 #include "core/errors.h"
 #include "core/node_normals.h"
+#include "core/spherical_fit.h"
 #include "core/spherical_parameterization.h"
 
 namespace dk {
@@ -32,6 +33,10 @@ void validate(const MwsOptions& o) {
     if (!(w >= 0.0 && w <= 1.0)) throw UsageError("implosion weights must be in [0, 1]");
   if (!(i.bridge_distance > 0.0 && i.bridge_distance < 100.0))
     throw UsageError("bridge distance must be in (0, 100)");
+  if (!(i.on_surface_distance >= 0.0 && i.on_surface_distance <= i.bridge_distance))
+    throw UsageError("on-surface distance must be in [0, bridge distance]");
+  if (!(i.bridge_cosine >= -1.0 && i.bridge_cosine <= 1.0))
+    throw UsageError("bridge cosine must be in [-1, 1]");
 }
 
 MwsModel buildMwsModel(const SurfaceQuery& surface_unit, const MwsOptions& options,
@@ -43,13 +48,12 @@ MwsModel buildMwsModel(const SurfaceQuery& surface_unit, const MwsOptions& optio
   std::vector<TessellatedSphere> hierarchy = buildTessellatedSphereHierarchy(options.level);
   m.fit = implode(hierarchy, surface_unit, options.implosion);
   m.fit_method = "shrink-wrap";
-  if (options.spherical_fallback && genus_zero && m.fit.quality.folded_nodes > 0) {
+  if (options.spherical_fallback && genus_zero &&
+      (m.fit.quality.folded_nodes > 0 || m.fit.quality.bridging_nodes > 0)) {
     const SphericalParameterization map = parameterizeOnSphere(surface_unit.mesh());
     if (map.valid) {
-      const int coarse = std::min(options.level, options.implosion.coarse_level);
-      const Points start = pullBackDirections(surface_unit.mesh(), map.sphere_positions,
-                                              hierarchy[coarse].directions);
-      ImplosionResult other = implode(hierarchy, surface_unit, options.implosion, &start);
+      const SphereChart chart(surface_unit.mesh(), map.sphere_positions);
+      ImplosionResult other = fitThroughSphere(hierarchy, surface_unit, chart, options.spherical_fit);
       if (betterFit(other.quality, m.fit.quality)) {
         m.fit = std::move(other);
         m.fit_method = "spherical-parameterization";

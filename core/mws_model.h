@@ -6,6 +6,7 @@
 #include <string>
 
 #include "core/implosion.h"
+#include "core/spherical_fit.h"
 #include "core/surface_query.h"
 #include "core/tessellated_sphere.h"
 #include "core/wave_fronts.h"
@@ -20,6 +21,7 @@ struct MwsOptions {
   /// When the shrink-wrap leaves folded nodes on a closed genus-0 surface, also fit from its
   /// spherical parameterisation and keep the better fit (spec §3's fallback).
   bool spherical_fallback = true;
+  SphericalFitOptions spherical_fit;  ///< the fallback's fit
 };
 
 /// Wall-clock time of each stage, milliseconds.

@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 #include <random>
+#include <utility>
+#include <stdexcept>
 #include <vector>
 
 namespace dk {
@@ -21,6 +23,9 @@ SurfaceSamples sampleSurface(const TriangleMesh& mesh, int count, uint32_t seed)
   SurfaceSamples s;
   s.points.resize(count, 3);
   s.normals.resize(count, 3);
+  s.triangles.resize(count);
+  s.barycentric.resize(count, 3);
+  s.weights = Eigen::VectorXd::Constant(count, count > 0 ? total / count : 0.0);
   std::mt19937 rng(seed);  // mt19937's output sequence is fixed by the standard
   auto uniform = [&rng] { return static_cast<double>(rng()) / 4294967296.0; };
   for (int k = 0; k < count; ++k) {
@@ -37,8 +42,105 @@ SurfaceSamples sampleSurface(const TriangleMesh& mesh, int count, uint32_t seed)
     const Eigen::Vector3d b = mesh.vertices.row(mesh.triangles(t, 1));
     const Eigen::Vector3d c = mesh.vertices.row(mesh.triangles(t, 2));
     s.points.row(k) = a + u * (b - a) + v * (c - a);
+    s.triangles(k) = t;
+    s.barycentric.row(k) << 1.0 - u - v, u, v;
     const Eigen::Vector3d n = (b - a).cross(c - a);
     s.normals.row(k) = n.norm() > 0 ? Eigen::Vector3d(n.normalized()) : Eigen::Vector3d::Zero();
+  }
+  return s;
+}
+
+namespace {
+
+// Interleaves the low 10 bits of x, y, z.
+uint32_t mortonCode(uint32_t x, uint32_t y, uint32_t z) {
+  auto spread = [](uint32_t v) {
+    v &= 0x3ffu;
+    v = (v | (v << 16)) & 0x030000ffu;
+    v = (v | (v << 8)) & 0x0300f00fu;
+    v = (v | (v << 4)) & 0x030c30c3u;
+    v = (v | (v << 2)) & 0x09249249u;
+    return v;
+  };
+  return spread(x) | (spread(y) << 1) | (spread(z) << 2);
+}
+
+}  // namespace
+
+SurfaceSamples evenSamples(const TriangleMesh& mesh, int count) {
+  if (count <= 0) throw std::invalid_argument("evenSamples: count must be positive");
+  const int nt = mesh.triangleCount();
+  std::vector<double> areas(nt);
+  Points centroids(nt, 3);
+  for (int t = 0; t < nt; ++t) {
+    const Eigen::Vector3d a = mesh.vertices.row(mesh.triangles(t, 0));
+    const Eigen::Vector3d b = mesh.vertices.row(mesh.triangles(t, 1));
+    const Eigen::Vector3d c = mesh.vertices.row(mesh.triangles(t, 2));
+    areas[t] = 0.5 * (b - a).cross(c - a).norm();
+    centroids.row(t) = (a + b + c) / 3.0;
+  }
+  double total = 0.0;
+  for (double a : areas) total += a;
+  const double unit = total / count;  // the area one sample stands for
+  const Eigen::RowVector3d low = centroids.colwise().minCoeff();
+  const Eigen::RowVector3d extent = (centroids.colwise().maxCoeff() - low).cwiseMax(1e-300);
+  std::vector<std::pair<uint32_t, int>> order(nt);
+  for (int t = 0; t < nt; ++t) {
+    const Eigen::RowVector3d q = (centroids.row(t) - low).cwiseQuotient(extent) * 1023.0;
+    order[t] = {mortonCode(static_cast<uint32_t>(q.x()), static_cast<uint32_t>(q.y()),
+                           static_cast<uint32_t>(q.z())),
+                t};
+  }
+  std::sort(order.begin(), order.end());
+  std::vector<std::pair<int, int>> picks;  // (triangle, k): a k x k grid, or k = 0: centroid
+  double accumulated = 0.5;  // the systematic picks sit half a step in
+  long rows = 0;
+  for (const auto& [code, t] : order) {
+    if (!(areas[t] > 0.0)) continue;
+    const double share = areas[t] / unit;
+    if (share >= 0.5) {
+      const int k = static_cast<int>(std::ceil(std::sqrt(share)));
+      picks.emplace_back(t, k);
+      rows += static_cast<long>(k) * k;
+    } else {
+      const double before = accumulated;
+      accumulated += share;
+      if (std::floor(accumulated) > std::floor(before)) {
+        picks.emplace_back(t, 0);
+        ++rows;
+      }
+    }
+  }
+  SurfaceSamples s;
+  s.points.resize(rows, 3);
+  s.normals.resize(rows, 3);
+  s.triangles.resize(rows);
+  s.barycentric.resize(rows, 3);
+  s.weights.resize(rows);
+  long row = 0;
+  for (const auto& [t, k] : picks) {
+    const Eigen::Vector3d a = mesh.vertices.row(mesh.triangles(t, 0));
+    const Eigen::Vector3d b = mesh.vertices.row(mesh.triangles(t, 1));
+    const Eigen::Vector3d c = mesh.vertices.row(mesh.triangles(t, 2));
+    const Eigen::Vector3d n = (b - a).cross(c - a).normalized();
+    auto emit = [&](double u, double v, double w) {
+      s.points.row(row) = a + u * (b - a) + v * (c - a);
+      s.normals.row(row) = n;
+      s.triangles(row) = t;
+      s.barycentric.row(row) << 1.0 - u - v, u, v;
+      s.weights(row) = w;
+      ++row;
+    };
+    if (k == 0) {
+      emit(1.0 / 3.0, 1.0 / 3.0, unit);
+      continue;
+    }
+    const double w = areas[t] / (static_cast<double>(k) * k);
+    for (int i = 0; i < k; ++i)
+      for (int j = 0; i + j < k; ++j) {
+        emit((i + 1.0 / 3.0) / k, (j + 1.0 / 3.0) / k, w);
+        if (i + j + 2 <= k) emit((i + 2.0 / 3.0) / k, (j + 2.0 / 3.0) / k, w);
+      }
   }
   return s;
 }

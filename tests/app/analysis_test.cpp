@@ -24,8 +24,7 @@ Analysis run(const std::string& name, int level, GraspOptions grasp = {}) {
 
 struct FitCase {
   const char* mesh;
-  int max_folded;  // the requirement is 0; where the fit does not meet it yet, the measured
-                   // count is a regression bound (see the MWS issue's note)
+  int max_folded;  // the requirement, 0 (was a regression bound while the fit missed it)
 };
 
 class RealMeshFit : public ::testing::TestWithParam<FitCase> {};
@@ -42,8 +41,9 @@ TEST_P(RealMeshFit, HasNoFoldedNodeAndSmallMeanDistance) {
 INSTANTIATE_TEST_SUITE_P(Meshes, RealMeshFit,
                          ::testing::Values(FitCase{"duck.obj", 0},
                                            FitCase{"ycb_006_mustard_bottle.obj", 0},
-                                           FitCase{"l_corner.off", 0}, FitCase{"bunny_npm.obj", 1},
-                                           FitCase{"spool.off", 2}, FitCase{"dino.off", 8}),
+                                           FitCase{"l_corner.off", 0}, FitCase{"bunny_npm.obj", 0},
+                                           FitCase{"stanford_bunny_open.obj", 0},
+                                           FitCase{"spool.off", 0}, FitCase{"dino.off", 0}),
                          [](const auto& info) {
                            std::string s = info.param.mesh;
                            return s.substr(0, s.find('.'));

@@ -132,8 +132,17 @@ TEST(DirectionKernels, BoxBestGraspIsInvariantWithinOneWaveFront) {
   auto contact = [](const test::TestObject& o, int node) {
     return o.normalization.toInput(o.grasps.field.positions.row(node).transpose());
   };
-  const Grasp& g0 = base.grasps.search.top.front();
+  // The place is the pair of face centres. Measured from it rather than from the unmoved
+  // box's own best pair, which a symmetric fit can leave among mirror-image near-ties a whole
+  // spacing from the centre (the hexagon around a patch centred on the face).
+  const Eigen::Vector3d p0(0, 0, sides.z()), q0(0, 0, -sides.z());
   const double wave_front = 1.5 * base.model.fit.quality.spacing_mean / base.normalization.scale;
+  auto miss = [&](const Eigen::Vector3d& p, const Eigen::Vector3d& q) {
+    return std::min(std::max((p - p0).norm(), (q - q0).norm()),
+                    std::max((p - q0).norm(), (q - p0).norm()));
+  };
+  const Grasp& g0 = base.grasps.search.top.front();
+  EXPECT_LT(miss(contact(base, g0.p), contact(base, g0.q)), wave_front) << "unmoved";
   std::mt19937 rng(5);
   std::uniform_real_distribution<double> offset(-10, 10), scale(0.1, 10);
   for (int trial = 0; trial < 3; ++trial) {
@@ -145,10 +154,7 @@ TEST(DirectionKernels, BoxBestGraspIsInvariantWithinOneWaveFront) {
     const Grasp& g = moved.grasps.search.top.front();
     const Eigen::Vector3d p = r.transpose() * (contact(moved, g.p) - t) / s;
     const Eigen::Vector3d q = r.transpose() * (contact(moved, g.q) - t) / s;
-    const Eigen::Vector3d p0 = contact(base, g0.p), q0 = contact(base, g0.q);
-    const double miss = std::min(std::max((p - p0).norm(), (q - q0).norm()),
-                                 std::max((p - q0).norm(), (q - p0).norm()));
-    EXPECT_LT(miss, wave_front) << "trial " << trial;
+    EXPECT_LT(miss(p, q), wave_front) << "trial " << trial;
   }
 }
 

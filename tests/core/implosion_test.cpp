@@ -2,10 +2,14 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <map>
 #include <set>
+#include <vector>
 
 #include "core/cone_curvature.h"
 #include "core/node_normals.h"
+#include "tests/core/test_pipeline.h"
 #include "tests/core/test_shapes.h"
 
 namespace dk {
@@ -38,10 +42,9 @@ TEST(Implosion, FineSphereIsFittedWithinTwoThousandths) {
   EXPECT_EQ(q.bridging_nodes, 0);
   EXPECT_LT(q.coverage_max, 2e-2);
   // Away from the 12 pentagons (nodes whose 3-ball is a hexagonal lattice: 920 of 1280) the
-  // values are the spec's on average and within ±0.02 at every node; the spec's ±0.01 at
-  // every node is not met (measured: CC_2 0.074..0.093, CC_3 0.104..0.129, the Lloyd steps
-  // leave the lattice slightly uneven). Within three hops of a pentagon the lattice defect
-  // moves them by up to 0.07.
+  // spec's values hold at every node within its ±0.01 (measured: CC_2 0.075..0.084, CC_3
+  // 0.106..0.118; TI itself spreads CC_2 over 0.074..0.092). Within three hops of a pentagon
+  // the lattice defect moves them by up to 0.053.
   const auto& ti = f.hierarchy.back();
   const WaveFronts wf(ti.neighbors, 3);
   std::set<int> pentagon_nodes;
@@ -53,7 +56,7 @@ TEST(Implosion, FineSphereIsFittedWithinTwoThousandths) {
     bool clear = true;
     for (int j = 0; j <= 3; ++j)
       for (int m : wf.layer(i, j)) clear = clear && !pentagon_nodes.count(m);
-    const double tolerance = clear ? 0.02 : 0.08;
+    const double tolerance = clear ? 0.01 : 0.06;
     if (clear) {
       ++regular;
       sum2 += f.cc(i, 1);
@@ -143,6 +146,98 @@ TEST(Implosion, IsDeterministic) {
   const TriangleMesh m = test::makeUvSphere(32, 64);
   const Fit a = fit(m, 2), b = fit(m, 2);
   EXPECT_EQ(a.result.positions, b.result.positions);
+}
+
+// Bridging nodes are never contacts: not eligible, and in no grasp of either strategy.
+void expectNoBridgeInAnyGrasp(const test::TestObject& o) {
+  const std::vector<char>& bridging = o.model.fit.bridging;
+  for (int i = 0; i < o.model.nodeCount(); ++i)
+    if (bridging[i]) ASSERT_FALSE(o.grasps.field.eligible[i]) << "bridging node " << i;
+  for (const Grasp& g : o.grasps.search.top)
+    EXPECT_FALSE(bridging[g.p] || bridging[g.q]) << "grasp " << g.p << "-" << g.q;
+  for (const KernelPairGrasps& k : o.grasps.search.kernel_pairs)
+    for (const Grasp& g : k.grasps)
+      EXPECT_FALSE(bridging[g.p] || bridging[g.q]) << "grasp " << g.p << "-" << g.q;
+}
+
+TEST(Implosion, TorusHoleIsBridgedAndNeverGrasped) {
+  const test::TestObject o = test::analyzeMesh(test::loadTestMesh("torus.stl"), 3);
+  const ImplosionResult& fit = o.model.fit;
+  EXPECT_EQ(fit.quality.folded_nodes, 0);
+  // The torus (axis z) has a hole of radius min |xy| of its vertices; TR, a sphere, must span
+  // it, and the nodes spanning it are bridging.
+  double hole = 1e9;
+  for (int v = 0; v < o.mesh_unit.vertexCount(); ++v)
+    hole = std::min(hole, o.mesh_unit.vertices.row(v).head<2>().norm());
+  const double spacing = fit.quality.spacing_mean;
+  int over_hole = 0;
+  for (int i = 0; i < o.model.nodeCount(); ++i) {
+    const double radial = fit.positions.row(i).head<2>().norm();
+    if (radial < hole - spacing) {  // well inside the hole: nothing of S is near
+      ++over_hole;
+      EXPECT_TRUE(fit.bridging[i]) << "node " << i << " spans the hole but is not bridging";
+    }
+    if (fit.bridging[i]) EXPECT_LT(radial, hole + spacing) << "bridging node " << i << " off the hole";
+  }
+  EXPECT_GT(over_hole, 10);
+  EXPECT_GE(fit.quality.bridging_nodes, over_hole);
+  expectNoBridgeInAnyGrasp(o);
+}
+
+// The rims of an open mesh's holes: loops of edges used by one triangle, each as its vertices.
+std::vector<std::vector<int>> holeRims(const TriangleMesh& m) {
+  std::map<std::pair<int, int>, int> uses;
+  for (int t = 0; t < m.triangleCount(); ++t)
+    for (int k = 0; k < 3; ++k) {
+      const int a = m.triangles(t, k), b = m.triangles(t, (k + 1) % 3);
+      ++uses[{std::min(a, b), std::max(a, b)}];
+    }
+  std::map<int, std::vector<int>> next;
+  for (const auto& [edge, count] : uses)
+    if (count == 1) {
+      next[edge.first].push_back(edge.second);
+      next[edge.second].push_back(edge.first);
+    }
+  std::vector<std::vector<int>> rims;
+  std::set<int> seen;
+  for (const auto& [start, unused] : next) {
+    if (seen.count(start)) continue;
+    std::vector<int> rim, stack{start};
+    while (!stack.empty()) {
+      const int v = stack.back();
+      stack.pop_back();
+      if (!seen.insert(v).second) continue;
+      rim.push_back(v);
+      for (int w : next[v]) stack.push_back(w);
+    }
+    rims.push_back(rim);
+  }
+  return rims;
+}
+
+TEST(Implosion, OpenBunnyHolesAreBridgedWithoutFolds) {
+  const test::TestObject o = test::analyzeMesh(test::loadTestMesh("stanford_bunny_open.obj"), 3);
+  const ImplosionResult& fit = o.model.fit;
+  EXPECT_EQ(fit.quality.folded_nodes, 0);
+  // Every hole wider than 1.5 node spacings (4 of its 5 at this level) is spanned by bridging
+  // nodes near it.
+  const double spacing = fit.quality.spacing_mean;
+  int wide = 0;
+  for (const std::vector<int>& rim : holeRims(o.mesh_unit)) {
+    Eigen::Vector3d centre = Eigen::Vector3d::Zero();
+    for (int v : rim) centre += o.mesh_unit.vertices.row(v).transpose();
+    centre /= static_cast<double>(rim.size());
+    double radius = 0;
+    for (int v : rim) radius = std::max(radius, (o.mesh_unit.vertices.row(v).transpose() - centre).norm());
+    if (radius < 1.5 * spacing) continue;
+    ++wide;
+    int bridging = 0;
+    for (int i = 0; i < o.model.nodeCount(); ++i)
+      bridging += fit.bridging[i] && (fit.positions.row(i).transpose() - centre).norm() < radius;
+    EXPECT_GT(bridging, 0) << "hole at " << centre.transpose() << " of radius " << radius;
+  }
+  EXPECT_EQ(wide, 4);
+  expectNoBridgeInAnyGrasp(o);
 }
 
 }  // namespace

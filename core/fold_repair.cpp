@@ -1,0 +1,291 @@
+#include "core/fold_repair.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace dk {
+
+namespace {
+
+// The unnormalised normal of node i (spec §5): (p_b - p_a) x (p_c - p_a) of its CCW
+// neighbours; its length is twice the area of the neighbours' triangle.
+Eigen::Vector3d rawNormal(const NodeNeighbors& nb, const Points& x, int i) {
+  const Eigen::Vector3d a = x.row(nb(i, 0)), b = x.row(nb(i, 1)), c = x.row(nb(i, 2));
+  return (b - a).cross(c - a);
+}
+
+double spacing(const NodeNeighbors& nb, const Points& x, int i) {
+  double sum = 0.0;
+  for (int k = 0; k < 3; ++k) sum += (x.row(nb(i, k)) - x.row(i)).norm();
+  return sum / 3.0;
+}
+
+// What a node's fold test reads: its normal, the surface normal at its closest point (the
+// face agreeing best with the node's normal where several meet) and their cosine.
+struct NodeState {
+  Eigen::Vector3d normal = Eigen::Vector3d::Zero();   // unnormalised
+  Eigen::Vector3d surface = Eigen::Vector3d::Zero();  // unit
+  double cosine = 1.0;
+};
+
+NodeState evaluate(const NodeNeighbors& nb, const SurfaceQuery& surface, const Points& x, int i) {
+  NodeState s;
+  s.normal = rawNormal(nb, x, i);
+  const double len = s.normal.norm();
+  const Eigen::Vector3d unit = len > 0.0 ? Eigen::Vector3d(s.normal / len) : Eigen::Vector3d::Zero();
+  s.surface = surface.closestPoint(x.row(i).transpose(), unit).normal;
+  s.cosine = len > 0.0 ? s.surface.dot(unit) : -1.0;
+  return s;
+}
+
+// Back onto the surface after a tangential move: the closest point if its face agrees with
+// the surface normal the node had, else the first hit along that normal from above (the
+// closest point may lie across a thin wall). False if neither lands on an agreeing face.
+bool projectBack(const SurfaceQuery& surface, const Eigen::Vector3d& p, const Eigen::Vector3d& n,
+                 double h, Eigen::Vector3d* out) {
+  const ClosestPoint c = surface.closestPoint(p, n);
+  if (c.normal.dot(n) > 0.0) {
+    *out = c.point;
+    return true;
+  }
+  const RayHit hit = surface.castRay(p + h * n, -n, 0.0, 2.0 * h);
+  if (hit.hit && hit.normal.dot(n) > 0.0) {
+    *out = hit.point;
+    return true;
+  }
+  return false;
+}
+
+}  // namespace
+
+
+std::vector<char> foldedNodes(const NodeNeighbors& nb, const SurfaceQuery& surface,
+                              const Points& x) {
+  const int n = static_cast<int>(x.rows());
+  std::vector<char> folded(n, 0);
+#pragma omp parallel for schedule(static)
+  for (int i = 0; i < n; ++i) folded[i] = evaluate(nb, surface, x, i).cosine < 0.0 ? 1 : 0;
+  return folded;
+}
+
+namespace {
+
+// Step 1 of repairFolds: the projection rounds.
+FoldRepairReport projectFolds(const NodeNeighbors& nb, const SurfaceQuery& surface,
+                              const std::vector<char>& fixed, Points& x,
+                              const FoldRepairOptions& o) {
+  const int n = static_cast<int>(x.rows());
+  FoldRepairReport report;
+  std::vector<NodeState> state(n);
+#pragma omp parallel for schedule(static)
+  for (int i = 0; i < n; ++i) state[i] = evaluate(nb, surface, x, i);
+  auto violated = [&](int i) { return !fixed[i] && state[i].cosine < 0.0; };
+  std::vector<char> in_region(n, 0);
+  std::vector<int> region;
+  // Adds the nodes within o.ring hops of node i to the region.
+  auto grow = [&](int i) {
+    std::vector<int> frontier{i}, next;
+    for (int hop = 0; hop <= o.ring; ++hop) {
+      next.clear();
+      for (int j : frontier) {
+        if (!in_region[j]) {
+          in_region[j] = 1;
+          region.push_back(j);
+        }
+        if (hop < o.ring)
+          for (int k = 0; k < 3; ++k) next.push_back(nb(j, k));
+      }
+      frontier.swap(next);
+    }
+  };
+  for (int i = 0; i < n; ++i)
+    if (violated(i)) {
+      ++report.folded_before;
+      grow(i);
+    }
+  if (report.folded_before == 0) return report;
+
+  Points move(n, 3);
+  std::vector<int> count(n, 0);
+  for (report.rounds = 0; report.rounds < o.max_rounds; ++report.rounds) {
+    std::sort(region.begin(), region.end());  // a fixed order: the sums are reproducible
+    bool any = false;
+    for (int j : region) any = any || violated(j);
+    if (!any) break;
+    // Each node of the region below the margin asks its movable neighbours for the least
+    // move that lifts its cosine to the margin: c . N is affine in each neighbour's position,
+    // with gradient (x_b - x_c) x N for neighbour a (cyclically), tangent to the surface.
+    for (int j : region) {
+      move.row(j).setZero();
+      count[j] = 0;
+      for (int k = 0; k < 3; ++k) {
+        move.row(nb(j, k)).setZero();
+        count[nb(j, k)] = 0;
+      }
+    }
+    for (int j : region) {
+      if (fixed[j] || state[j].cosine >= o.margin) continue;
+      const NodeState& s = state[j];
+      const double deficit = o.margin * s.normal.norm() - s.normal.dot(s.surface);
+      Eigen::Vector3d gradient[3];
+      double norm2 = 0.0;
+      for (int k = 0; k < 3; ++k) {
+        const Eigen::Vector3d p = x.row(nb(j, (k + 1) % 3)), q = x.row(nb(j, (k + 2) % 3));
+        gradient[k] = (p - q).cross(s.surface);
+        if (!fixed[nb(j, k)]) norm2 += gradient[k].squaredNorm();
+      }
+      // A collapsed ring (zero area) has no direction to grow in by the deficit alone.
+      const double h = spacing(nb, x, j);
+      const double lift = s.normal.norm() < 1e-3 * h * h ? o.margin * h * h : deficit;
+      if (norm2 > 0.0)
+        for (int k = 0; k < 3; ++k) {
+          const int a = nb(j, k);
+          if (fixed[a]) continue;
+          move.row(a) += (lift / norm2) * gradient[k].transpose();
+          ++count[a];
+        }
+      // A folded node may also move itself to where the surface faces its way: next to a
+      // crease or a thin rim that the spacing cannot follow, a face agreeing with its normal
+      // is often within reach, straight below it along that normal.
+      if (s.cosine < 0.0 && s.normal.norm() > 0.0) {
+        const Eigen::Vector3d u = s.normal.normalized();
+        const RayHit hit = surface.castRay(x.row(j).transpose() + 0.5 * h * u, -u, 0.0, h);
+        if (hit.hit && hit.normal.dot(u) > 0.0) {
+          move.row(j) += (hit.point - x.row(j).transpose()).transpose();
+          ++count[j];
+        }
+      }
+    }
+    std::vector<int> moved;
+    for (int j : region)
+      for (int k = -1; k < 3; ++k) {
+        const int a = k < 0 ? j : nb(j, k);
+        if (count[a] > 0) {
+          moved.push_back(a);
+          count[a] = -count[a];  // listed once
+        }
+      }
+    std::sort(moved.begin(), moved.end());
+    Points next = x;
+#pragma omp parallel for schedule(static)
+    for (int m = 0; m < static_cast<int>(moved.size()); ++m) {
+      const int a = moved[m];
+      const Eigen::Vector3d na = state[a].surface;
+      Eigen::Vector3d d = move.row(a).transpose() / static_cast<double>(-count[a]);
+      d -= d.dot(na) * na;
+      const double h = spacing(nb, x, a), len = d.norm();
+      if (len > o.max_step * h) d *= o.max_step * h / len;
+      Eigen::Vector3d p;
+      if (projectBack(surface, x.row(a).transpose() + d, na, h, &p)) next.row(a) = p;
+    }
+    x.swap(next);
+    // The moved nodes change their own surface normal and their neighbours' normals.
+    std::vector<int> touched;
+    for (int a : moved) {
+      touched.push_back(a);
+      for (int k = 0; k < 3; ++k) touched.push_back(nb(a, k));
+    }
+    std::sort(touched.begin(), touched.end());
+    touched.erase(std::unique(touched.begin(), touched.end()), touched.end());
+#pragma omp parallel for schedule(static)
+    for (int m = 0; m < static_cast<int>(touched.size()); ++m)
+      state[touched[m]] = evaluate(nb, surface, x, touched[m]);
+    for (int a : touched)
+      if (violated(a) && !in_region[a]) grow(a);
+  }
+  for (int i = 0; i < n; ++i) report.folded_after += violated(i);
+  return report;
+}
+
+// The nodes within `ring` hops of a folded node on the surface.
+std::vector<int> regionAround(const NodeNeighbors& nb, const std::vector<char>& folded,
+                              const std::vector<char>& bridging, int ring) {
+  const int n = static_cast<int>(folded.size());
+  std::vector<int> hops(n, -1), frontier, next, region;
+  for (int i = 0; i < n; ++i)
+    if (folded[i] && !bridging[i]) {
+      hops[i] = 0;
+      frontier.push_back(i);
+    }
+  for (int h = 0; h < ring && !frontier.empty(); ++h) {
+    next.clear();
+    for (int j : frontier)
+      for (int k = 0; k < 3; ++k)
+        if (hops[nb(j, k)] < 0) {
+          hops[nb(j, k)] = h + 1;
+          next.push_back(nb(j, k));
+        }
+    frontier.swap(next);
+  }
+  for (int i = 0; i < n; ++i)
+    if (hops[i] >= 0 && !bridging[i]) region.push_back(i);
+  return region;
+}
+
+// Step 2 of repairFolds on one region: relax it as a membrane with the nodes around it held,
+// then put back on the surface every node that lands close to it with an agreeing normal
+// (one at a time, in index order, and only if that folds no node on the surface); the rest
+// stay off it, bridging. Returns the number left off.
+int releaseAsMembrane(const NodeNeighbors& nb, const SurfaceQuery& surface,
+                      const std::vector<int>& region, int sweeps, std::vector<char>& bridging,
+                      Points& x) {
+  const int n = static_cast<int>(x.rows());
+  std::vector<char> in_region(n, 0);
+  for (int i : region) in_region[i] = 1;
+  for (int sweep = 0; sweep < sweeps; ++sweep)
+    for (int i : region)
+      x.row(i) = (x.row(nb(i, 0)) + x.row(nb(i, 1)) + x.row(nb(i, 2))) / 3.0;
+  // Nodes whose fold status a move of node i can change: i and its neighbours.
+  auto foldsAround = [&](int i) {
+    int count = 0;
+    for (int k = -1; k < 3; ++k) {
+      const int j = k < 0 ? i : nb(i, k);
+      if (!bridging[j] && !in_region[j]) count += evaluate(nb, surface, x, j).cosine < 0.0;
+    }
+    return count;
+  };
+  int released = 0;
+  for (int i : region) {
+    const NodeState s = evaluate(nb, surface, x, i);
+    const double h = spacing(nb, x, i);
+    const ClosestPoint c = surface.closestPoint(x.row(i).transpose(), s.normal.normalized());
+    const Eigen::Vector3d membrane = x.row(i);
+    bool placed = false;
+    if (c.distance < 0.5 * h && s.cosine > 0.3) {
+      const int before = foldsAround(i);
+      in_region[i] = 0;
+      x.row(i) = c.point;
+      placed = evaluate(nb, surface, x, i).cosine >= 0.0 && foldsAround(i) <= before;
+      if (!placed) {
+        in_region[i] = 1;
+        x.row(i) = membrane;
+      }
+    }
+    if (!placed) {
+      bridging[i] = 1;
+      ++released;
+    }
+  }
+  return released;
+}
+
+}  // namespace
+
+FoldRepairReport repairFolds(const NodeNeighbors& nb, const SurfaceQuery& surface,
+                             std::vector<char>& bridging, Points& x,
+                             const FoldRepairOptions& o) {
+  FoldRepairReport report = projectFolds(nb, surface, bridging, x, o);
+  // Each release either puts a region back unfolded or leaves more nodes off the surface, and
+  // the rings grow while folds remain.
+  for (size_t attempt = 0; report.folded_after > 0 && attempt < o.membrane_rings.size(); ++attempt) {
+    const std::vector<int> region =
+        regionAround(nb, foldedNodes(nb, surface, x), bridging, o.membrane_rings[attempt]);
+    report.released += releaseAsMembrane(nb, surface, region, o.membrane_sweeps, bridging, x);
+    const std::vector<char> folded = foldedNodes(nb, surface, x);
+    report.folded_after = 0;
+    for (size_t i = 0; i < folded.size(); ++i) report.folded_after += folded[i] && !bridging[i];
+  }
+  return report;
+}
+
+}  // namespace dk
