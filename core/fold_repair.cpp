@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 namespace dk {
 
@@ -28,12 +29,18 @@ struct NodeState {
   double cosine = 1.0;
 };
 
-NodeState evaluate(const NodeNeighbors& nb, const SurfaceQuery& surface, const Points& x, int i) {
+// Nodes on the surface pass a tiny `radius` (the closest-point query then visits only the
+// triangles at the node); the answer does not depend on it.
+constexpr double kOnSurface = 1e-9;
+constexpr double kAnywhere = std::numeric_limits<double>::infinity();
+
+NodeState evaluate(const NodeNeighbors& nb, const SurfaceQuery& surface, const Points& x, int i,
+                   double radius) {
   NodeState s;
   s.normal = rawNormal(nb, x, i);
   const double len = s.normal.norm();
   const Eigen::Vector3d unit = len > 0.0 ? Eigen::Vector3d(s.normal / len) : Eigen::Vector3d::Zero();
-  s.surface = surface.closestPoint(x.row(i).transpose(), unit).normal;
+  s.surface = surface.closestPoint(x.row(i).transpose(), unit, radius).normal;
   s.cosine = len > 0.0 ? s.surface.dot(unit) : -1.0;
   return s;
 }
@@ -42,8 +49,8 @@ NodeState evaluate(const NodeNeighbors& nb, const SurfaceQuery& surface, const P
 // the surface normal the node had, else the first hit along that normal from above (the
 // closest point may lie across a thin wall). False if neither lands on an agreeing face.
 bool projectBack(const SurfaceQuery& surface, const Eigen::Vector3d& p, const Eigen::Vector3d& n,
-                 double h, Eigen::Vector3d* out) {
-  const ClosestPoint c = surface.closestPoint(p, n);
+                 double h, double radius, Eigen::Vector3d* out) {
+  const ClosestPoint c = surface.closestPoint(p, n, radius);
   if (c.normal.dot(n) > 0.0) {
     *out = c.point;
     return true;
@@ -64,11 +71,22 @@ std::vector<char> foldedNodes(const NodeNeighbors& nb, const SurfaceQuery& surfa
   const int n = static_cast<int>(x.rows());
   std::vector<char> folded(n, 0);
 #pragma omp parallel for schedule(static)
-  for (int i = 0; i < n; ++i) folded[i] = evaluate(nb, surface, x, i).cosine < 0.0 ? 1 : 0;
+  for (int i = 0; i < n; ++i) folded[i] = evaluate(nb, surface, x, i, kAnywhere).cosine < 0.0 ? 1 : 0;
   return folded;
 }
 
 namespace {
+
+// The folded nodes among those on the surface (bridging ones are 0).
+std::vector<char> foldedOnSurface(const NodeNeighbors& nb, const SurfaceQuery& surface,
+                                  const std::vector<char>& bridging, const Points& x) {
+  const int n = static_cast<int>(x.rows());
+  std::vector<char> folded(n, 0);
+#pragma omp parallel for schedule(static)
+  for (int i = 0; i < n; ++i)
+    folded[i] = !bridging[i] && evaluate(nb, surface, x, i, kOnSurface).cosine < 0.0 ? 1 : 0;
+  return folded;
+}
 
 // Step 1 of repairFolds: the projection rounds.
 FoldRepairReport projectFolds(const NodeNeighbors& nb, const SurfaceQuery& surface,
@@ -78,7 +96,8 @@ FoldRepairReport projectFolds(const NodeNeighbors& nb, const SurfaceQuery& surfa
   FoldRepairReport report;
   std::vector<NodeState> state(n);
 #pragma omp parallel for schedule(static)
-  for (int i = 0; i < n; ++i) state[i] = evaluate(nb, surface, x, i);
+  for (int i = 0; i < n; ++i)
+    state[i] = evaluate(nb, surface, x, i, fixed[i] ? kAnywhere : kOnSurface);
   auto violated = [&](int i) { return !fixed[i] && state[i].cosine < 0.0; };
   std::vector<char> in_region(n, 0);
   std::vector<int> region;
@@ -176,7 +195,8 @@ FoldRepairReport projectFolds(const NodeNeighbors& nb, const SurfaceQuery& surfa
       const double h = spacing(nb, x, a), len = d.norm();
       if (len > o.max_step * h) d *= o.max_step * h / len;
       Eigen::Vector3d p;
-      if (projectBack(surface, x.row(a).transpose() + d, na, h, &p)) next.row(a) = p;
+      if (projectBack(surface, x.row(a).transpose() + d, na, h, d.norm() + kOnSurface, &p))
+        next.row(a) = p;
     }
     x.swap(next);
     // The moved nodes change their own surface normal and their neighbours' normals.
@@ -189,7 +209,8 @@ FoldRepairReport projectFolds(const NodeNeighbors& nb, const SurfaceQuery& surfa
     touched.erase(std::unique(touched.begin(), touched.end()), touched.end());
 #pragma omp parallel for schedule(static)
     for (int m = 0; m < static_cast<int>(touched.size()); ++m)
-      state[touched[m]] = evaluate(nb, surface, x, touched[m]);
+      state[touched[m]] =
+          evaluate(nb, surface, x, touched[m], fixed[touched[m]] ? kAnywhere : kOnSurface);
     for (int a : touched)
       if (violated(a) && !in_region[a]) grow(a);
   }
@@ -240,13 +261,14 @@ int releaseAsMembrane(const NodeNeighbors& nb, const SurfaceQuery& surface,
     int count = 0;
     for (int k = -1; k < 3; ++k) {
       const int j = k < 0 ? i : nb(i, k);
-      if (!bridging[j] && !in_region[j]) count += evaluate(nb, surface, x, j).cosine < 0.0;
+      if (!bridging[j] && !in_region[j])
+        count += evaluate(nb, surface, x, j, kOnSurface).cosine < 0.0;
     }
     return count;
   };
   int released = 0;
   for (int i : region) {
-    const NodeState s = evaluate(nb, surface, x, i);
+    const NodeState s = evaluate(nb, surface, x, i, kAnywhere);
     const double h = spacing(nb, x, i);
     const ClosestPoint c = surface.closestPoint(x.row(i).transpose(), s.normal.normalized());
     const Eigen::Vector3d membrane = x.row(i);
@@ -255,7 +277,7 @@ int releaseAsMembrane(const NodeNeighbors& nb, const SurfaceQuery& surface,
       const int before = foldsAround(i);
       in_region[i] = 0;
       x.row(i) = c.point;
-      placed = evaluate(nb, surface, x, i).cosine >= 0.0 && foldsAround(i) <= before;
+      placed = evaluate(nb, surface, x, i, kOnSurface).cosine >= 0.0 && foldsAround(i) <= before;
       if (!placed) {
         in_region[i] = 1;
         x.row(i) = membrane;
@@ -279,11 +301,10 @@ FoldRepairReport repairFolds(const NodeNeighbors& nb, const SurfaceQuery& surfac
   // the rings grow while folds remain.
   for (size_t attempt = 0; report.folded_after > 0 && attempt < o.membrane_rings.size(); ++attempt) {
     const std::vector<int> region =
-        regionAround(nb, foldedNodes(nb, surface, x), bridging, o.membrane_rings[attempt]);
+        regionAround(nb, foldedOnSurface(nb, surface, bridging, x), bridging, o.membrane_rings[attempt]);
     report.released += releaseAsMembrane(nb, surface, region, o.membrane_sweeps, bridging, x);
-    const std::vector<char> folded = foldedNodes(nb, surface, x);
-    report.folded_after = 0;
-    for (size_t i = 0; i < folded.size(); ++i) report.folded_after += folded[i] && !bridging[i];
+    const std::vector<char> folded = foldedOnSurface(nb, surface, bridging, x);
+    report.folded_after = static_cast<int>(std::count(folded.begin(), folded.end(), 1));
   }
   return report;
 }

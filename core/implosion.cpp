@@ -2,7 +2,9 @@
 
 #include <algorithm>
 #include <array>
+#include <cstdint>
 #include <cmath>
+#include <limits>
 #include <nanoflann.hpp>
 
 #include "core/fold_repair.h"
@@ -20,13 +22,22 @@ double meanEdgeLength(const NodeNeighbors& nb, const Points& x) {
   return sum / (3.0 * static_cast<double>(x.rows()));
 }
 
+// Every node keeps an anchor, the last point of S found for it: its distance to S is at most
+// its distance to the anchor, a bound that lets the closest-point query visit only the few
+// triangles within it (the answer is the same). Empty anchors give no bound.
+double bound(const Points& anchor, int i, const Eigen::Vector3d& p) {
+  return anchor.rows() > i ? (p - anchor.row(i).transpose()).norm()
+                           : std::numeric_limits<double>::infinity();
+}
+
 // Where the external force pulls node x: its closest point on S, unless that point lies on a
 // surface facing away from the node (a thin wall passed through, the far side of a
 // concavity); then the first hit of the ray along the node's inward normal (spec §3).
 Eigen::Vector3d surfaceTarget(const SurfaceQuery& surface, const Eigen::Vector3d& x,
                               const Eigen::Vector3d& normal, ClosestPoint* closest,
-                              Eigen::Vector3d* target_normal = nullptr) {
-  *closest = surface.closestPoint(x, normal);
+                              Eigen::Vector3d* target_normal = nullptr,
+                              double radius = std::numeric_limits<double>::infinity()) {
+  *closest = surface.closestPoint(x, normal, radius);
   if (target_normal) *target_normal = closest->normal;
   if (closest->normal.dot(normal) >= 0.0 || normal.isZero()) return closest->point;
   const RayHit hit = surface.castRay(x, -normal, 0.0, 4.0);
@@ -73,16 +84,19 @@ void umbrella(const NodeNeighbors& nb, const Points& x, const std::vector<double
 // One Jacobi step of the deformable model: every node moves by the external force (capped),
 // the tangential relaxation and the normal smoothing, all computed from the old positions.
 void deformStep(const NodeNeighbors& nb, const SurfaceQuery& surface,
-                const ImplosionOptions& o, double normal_weight, Points& x) {
+                const ImplosionOptions& o, double normal_weight, Points& x, Points& anchor) {
   const Points normals = nodeNormals(nb, x);
   const std::vector<double> area = nodeAreas(nb, x, o.area_exponent);
   const double cap = o.step_cap * meanEdgeLength(nb, x);
   Points next(x.rows(), 3);
+  Points found(x.rows(), 3);
 #pragma omp parallel for schedule(static)
   for (int i = 0; i < static_cast<int>(x.rows()); ++i) {
     const Eigen::Vector3d xi = x.row(i), ni = normals.row(i);
     ClosestPoint closest;
-    Eigen::Vector3d pull = surfaceTarget(surface, xi, ni, &closest) - xi;
+    Eigen::Vector3d pull =
+        surfaceTarget(surface, xi, ni, &closest, nullptr, bound(anchor, i, xi)) - xi;
+    found.row(i) = closest.point;
     const double len = pull.norm();
     if (len > cap) pull *= cap / len;
     Eigen::Vector3d lt, ln;
@@ -90,6 +104,7 @@ void deformStep(const NodeNeighbors& nb, const SurfaceQuery& surface,
     next.row(i) = xi + o.external_weight * pull + o.tangential_weight * lt + normal_weight * ln;
   }
   x.swap(next);
+  anchor.swap(found);
 }
 
 // Moves that would turn a node's normal around are the start of a fold: put those nodes back
@@ -147,7 +162,7 @@ using NodeTree = nanoflann::KDTreeEigenMatrixAdaptor<Points, 3, nanoflann::metri
 // across a thin wall; patches holding a bridging node stay where they are.
 void lloydStep(const TessellatedSphere& ti, const SurfaceQuery& surface,
                const SurfaceSamples& samples, const ImplosionOptions& o,
-               const std::vector<char>& bridging, Points& x) {
+               const std::vector<char>& bridging, Points& x, Points& anchor) {
   const NodeNeighbors& nb = ti.neighbors;
   const Points normals = nodeNormals(nb, x);
   const int v = ti.patchCount();
@@ -163,8 +178,10 @@ void lloydStep(const TessellatedSphere& ti, const SurfaceQuery& surface,
     }
     mean /= static_cast<double>(ti.patches[p].size());
     if (normal.norm() > 0.0) normal.normalize();
+    double radius = std::numeric_limits<double>::infinity();
+    for (int node : ti.patches[p]) radius = std::min(radius, bound(anchor, node, mean));
     ClosestPoint closest;
-    centre.row(p) = held[p] ? mean : surfaceTarget(surface, mean, normal, &closest);
+    centre.row(p) = held[p] ? mean : surfaceTarget(surface, mean, normal, &closest, nullptr, radius);
     centre_normal.row(p) = normal;
   }
   const NodeTree tree(3, std::cref(centre), 16);
@@ -193,8 +210,10 @@ void lloydStep(const TessellatedSphere& ti, const SurfaceQuery& surface,
   for (int p = 0; p < v; ++p) {
     if (held[p] || !(weight[p] > 0.0)) continue;
     ClosestPoint closest;
-    const Eigen::Vector3d target = surfaceTarget(surface, sum.row(p).transpose() / weight[p],
-                                                 centre_normal.row(p).transpose(), &closest);
+    const Eigen::Vector3d centroid = sum.row(p).transpose() / weight[p];
+    const Eigen::Vector3d target =
+        surfaceTarget(surface, centroid, centre_normal.row(p).transpose(), &closest, nullptr,
+                      (centroid - centre.row(p).transpose()).norm());
     centre.row(p) += o.lloyd_weight * (target - centre.row(p).transpose()).transpose();
   }
   Points next = x;
@@ -207,12 +226,15 @@ void lloydStep(const TessellatedSphere& ti, const SurfaceQuery& surface,
         (centre.row(tri(0)) + centre.row(tri(1)) + centre.row(tri(2))).transpose() / 3.0;
     ClosestPoint closest;
     Eigen::Vector3d target_normal;
-    next.row(j) = surfaceTarget(surface, mean, normals.row(j).transpose(), &closest, &target_normal);
+    next.row(j) = surfaceTarget(surface, mean, normals.row(j).transpose(), &closest,
+                                &target_normal, bound(anchor, j, mean));
     surface_normals.row(j) = target_normal;
   }
   keepOrientation(nb, x, normals, next);
   keepAgreement(nb, x, normals, surface_normals, bridging, next);
   x.swap(next);
+  for (int j = 0; j < ti.nodeCount(); ++j)
+    if (!bridging[j]) anchor.row(j) = x.row(j);  // on S, moved or put back
 }
 
 // Restricted Lloyd step on S over the nodes themselves, for the coarse level: each node moves
@@ -224,7 +246,7 @@ void lloydStep(const TessellatedSphere& ti, const SurfaceQuery& surface,
 // claimed across a thin wall. Nodes without samples follow their closest point.
 void nodeLloydStep(const NodeNeighbors& nb, const SurfaceQuery& surface,
                    const SurfaceSamples& samples, const ImplosionOptions& o,
-                   const std::vector<char>& bridging, Points& x) {
+                   const std::vector<char>& bridging, Points& x, const Points& anchor) {
   const Points normals = nodeNormals(nb, x);
   const std::vector<double> area = nodeAreas(nb, x, o.area_exponent);
   const NodeTree tree(3, std::cref(x), 16);
@@ -259,9 +281,11 @@ void nodeLloydStep(const NodeNeighbors& nb, const SurfaceQuery& surface,
       continue;
     }
     ClosestPoint closest;
+    const Eigen::Vector3d centroid = weight[i] > 0.0 ? Eigen::Vector3d(sum.row(i).transpose() / weight[i]) : xi;
     const Eigen::Vector3d target =
-        weight[i] > 0.0 ? surface.closestPoint(sum.row(i).transpose() / weight[i]).point
-                     : surfaceTarget(surface, xi, ni, &closest);
+        weight[i] > 0.0
+            ? surface.closestPoint(centroid, ni, bound(anchor, i, centroid)).point
+            : surfaceTarget(surface, xi, ni, &closest, nullptr, bound(anchor, i, xi));
     Eigen::Vector3d lt, ln;
     umbrella(nb, x, area, i, ni, &lt, &ln);
     next.row(i) = xi + o.lloyd_weight * (target - xi) + o.lloyd_regularization * lt;
@@ -274,52 +298,60 @@ void nodeLloydStep(const NodeNeighbors& nb, const SurfaceQuery& surface,
 // inside a flat face stay in its plane. Bridging nodes keep deforming instead: projecting
 // them would pile them onto the rim of the hole they span.
 void relaxOnSurface(const NodeNeighbors& nb, const SurfaceQuery& surface,
-                    const ImplosionOptions& o, const std::vector<char>& bridging, Points& x) {
+                    const ImplosionOptions& o, const std::vector<char>& bridging, Points& x,
+                    Points& anchor) {
   const Points normals = nodeNormals(nb, x);
   const std::vector<double> area = nodeAreas(nb, x, o.area_exponent);
   const double cap = o.step_cap * meanEdgeLength(nb, x);
   Points next(x.rows(), 3);
   Points surface_normals = normals;
+  Points found = anchor;
 #pragma omp parallel for schedule(static)
   for (int i = 0; i < static_cast<int>(x.rows()); ++i) {
     const Eigen::Vector3d xi = x.row(i), ni = normals.row(i);
     Eigen::Vector3d lt, ln;
     umbrella(nb, x, area, i, ni, &lt, &ln);
+    ClosestPoint closest;
     if (bridging[i]) {
-      ClosestPoint closest;
-      Eigen::Vector3d pull = surfaceTarget(surface, xi, ni, &closest) - xi;
+      Eigen::Vector3d pull =
+          surfaceTarget(surface, xi, ni, &closest, nullptr, bound(anchor, i, xi)) - xi;
       const double len = pull.norm();
       if (len > cap) pull *= cap / len;
       next.row(i) = xi + o.external_weight * pull + o.tangential_weight * lt;
     } else {
       const Eigen::Vector3d moved = xi + o.tangential_weight * lt;
-      ClosestPoint closest;
       Eigen::Vector3d target_normal;
-      next.row(i) = surfaceTarget(surface, moved, ni, &closest, &target_normal);
+      next.row(i) =
+          surfaceTarget(surface, moved, ni, &closest, &target_normal, bound(anchor, i, moved));
       surface_normals.row(i) = target_normal;
     }
+    found.row(i) = closest.point;
   }
   keepOrientation(nb, x, normals, next);
   keepAgreement(nb, x, normals, surface_normals, bridging, next);
   x.swap(next);
+  anchor.swap(found);  // points of S near each node, moved or put back
 }
 
 // The edges of S used by one triangle only: rims of holes. Entry [t][k] is edge k (corner k to
 // corner k + 1) of triangle t.
 std::vector<std::array<char, 3>> boundaryEdges(const TriangleMesh& mesh) {
   const int nt = mesh.triangleCount();
-  std::vector<std::pair<std::pair<int, int>, int>> edges(3 * nt);
+  const uint64_t v = static_cast<uint64_t>(mesh.vertexCount()), h = 3 * static_cast<uint64_t>(nt);
+  // One 64-bit key per half-edge, (edge, half-edge): sorting these is far cheaper than pairs.
+  std::vector<uint64_t> keys(3 * nt);
   for (int t = 0; t < nt; ++t)
     for (int k = 0; k < 3; ++k) {
-      const int a = mesh.triangles(t, k), b = mesh.triangles(t, (k + 1) % 3);
-      edges[3 * t + k] = {{std::min(a, b), std::max(a, b)}, 3 * t + k};
+      const uint64_t a = mesh.triangles(t, k), b = mesh.triangles(t, (k + 1) % 3);
+      keys[3 * t + k] = (std::min(a, b) * v + std::max(a, b)) * h + (3 * t + k);
     }
-  std::sort(edges.begin(), edges.end());
+  std::sort(keys.begin(), keys.end());
   std::vector<std::array<char, 3>> boundary(nt, {0, 0, 0});
-  for (size_t e = 0; e < edges.size(); ++e) {
-    const bool single = (e == 0 || edges[e - 1].first != edges[e].first) &&
-                        (e + 1 == edges.size() || edges[e + 1].first != edges[e].first);
-    if (single) boundary[edges[e].second / 3][edges[e].second % 3] = 1;
+  for (size_t e = 0; e < keys.size(); ++e) {
+    const uint64_t edge = keys[e] / h;
+    const bool single = (e == 0 || keys[e - 1] / h != edge) &&
+                        (e + 1 == keys.size() || keys[e + 1] / h != edge);
+    if (single) boundary[(keys[e] % h) / 3][(keys[e] % h) % 3] = 1;
   }
   return boundary;
 }
@@ -353,20 +385,33 @@ bool onRim(const TriangleMesh& mesh, const std::vector<std::array<char, 3>>& bou
 // into a concavity disagree with S too, and the finer levels bring them onto it.
 std::vector<char> bridgingNodes(const NodeNeighbors& nb, const SurfaceQuery& surface,
                                 const std::vector<std::array<char, 3>>& boundary,
-                                const ImplosionOptions& o, const Points& x, bool by_normal) {
+                                const ImplosionOptions& o, const Points& x, const Points& anchor,
+                                bool by_normal) {
   const double h = meanEdgeLength(nb, x);
   const Points normals = nodeNormals(nb, x);
   std::vector<char> bridging(x.rows(), 0);
 #pragma omp parallel for schedule(static)
   for (int i = 0; i < static_cast<int>(x.rows()); ++i) {
     const Eigen::Vector3d n = normals.row(i);
-    const ClosestPoint c = surface.closestPoint(x.row(i).transpose(), n);
+    const ClosestPoint c =
+        surface.closestPoint(x.row(i).transpose(), n, bound(anchor, i, x.row(i).transpose()));
     const bool off = c.distance > o.on_surface_distance * h;
     bridging[i] = c.distance > o.bridge_distance * h ||
                   (off && onRim(surface.mesh(), boundary, c)) ||
                   (by_normal && off && c.normal.dot(n) < o.bridge_cosine);
   }
   return bridging;
+}
+
+// Bridging nodes that have reached S (close to it, with an agreeing normal) rejoin it; done at
+// every level, so that a membrane over a concavity the coarse level could not enter settles
+// into it as the spacing shrinks.
+void rejoin(const TessellatedSphere& ti, const SurfaceQuery& surface,
+            const std::vector<std::array<char, 3>>& boundary, const ImplosionOptions& o,
+            const Points& x, const Points& anchor, std::vector<char>& bridging) {
+  if (std::find(bridging.begin(), bridging.end(), 1) == bridging.end()) return;
+  const std::vector<char> still = bridgingNodes(ti.neighbors, surface, boundary, o, x, anchor, true);
+  for (int i = 0; i < ti.nodeCount(); ++i) bridging[i] = bridging[i] && still[i];
 }
 
 // Refines a fitted level to the next: the centre child stays at its parent, corner children
@@ -400,8 +445,10 @@ void measureFit(const TessellatedSphere& ti, const SurfaceQuery& surface, Implos
   r.folded.assign(n, 0);
 #pragma omp parallel for schedule(static)
   for (int i = 0; i < n; ++i) {
+    // Nodes off S are the bridging ones; the others lie on it, so a tiny radius holds them.
     const ClosestPoint c =
-        surface.closestPoint(r.positions.row(i).transpose(), normals.row(i).transpose());
+        surface.closestPoint(r.positions.row(i).transpose(), normals.row(i).transpose(),
+                             r.bridging[i] ? std::numeric_limits<double>::infinity() : 1e-9);
     r.node_distance[i] = c.distance;
     // A bridging node is off the surface: its normal's disagreement is what makes it a bridge,
     // not a fold (folds are of nodes on the surface).
@@ -436,6 +483,7 @@ void measureFit(const TessellatedSphere& ti, const SurfaceQuery& surface, Implos
   // concavities show here even when every node sits on S. Face centroids of S, at most 8000.
   const TriangleMesh& s = surface.mesh();
   const SurfaceQuery model(triangulatePatches(ti, r.positions));
+  const NodeTree nodes(3, std::cref(r.positions), 16);
   const int stride = std::max(1, s.triangleCount() / 8000);
   const int samples = (s.triangleCount() + stride - 1) / stride;
   std::vector<double> gap(samples);
@@ -444,7 +492,11 @@ void measureFit(const TessellatedSphere& ti, const SurfaceQuery& surface, Implos
     const auto tri = s.triangles.row(k * stride);
     const Eigen::Vector3d c =
         (s.vertices.row(tri(0)) + s.vertices.row(tri(1)) + s.vertices.row(tri(2))) / 3.0;
-    gap[k] = model.closestPoint(c).distance;
+    // The nearest node lies on TR: its distance bounds the query.
+    Eigen::Index nearest;
+    double d2;
+    nodes.index->knnSearch(c.data(), 1, &nearest, &d2);
+    gap[k] = model.closestPoint(c, Eigen::Vector3d::Zero(), std::sqrt(d2)).distance;
   }
   q.coverage_mean = 0.0;
   q.coverage_max = 0.0;
@@ -460,18 +512,20 @@ ImplosionResult implode(const std::vector<TessellatedSphere>& hierarchy,
   const int top = static_cast<int>(hierarchy.size()) - 1;
   const int first = std::min(top, o.coarse_level);
   ImplosionResult r;
+  Points anchor;  // per node, the last point of S found for it (none yet)
+  const EvenSampler sampler(surface.mesh());
   int iterations = 0;
   auto spread = [&](const TessellatedSphere& ti, int steps) {
     // Cells of about samples_per_node samples: enough for a centroid, cheap at coarse levels
     // where most of the redistribution happens.
     if (steps <= 0) return;
     const SurfaceSamples samples =
-        evenSamples(surface.mesh(), std::max(o.min_samples, o.samples_per_node * ti.nodeCount()));
+        sampler.sample(std::max(o.min_samples, o.samples_per_node * ti.nodeCount()));
     for (int s = 0; s < steps; ++s)
       if (ti.level == first)
-        nodeLloydStep(ti.neighbors, surface, samples, o, r.bridging, r.positions);
+        nodeLloydStep(ti.neighbors, surface, samples, o, r.bridging, r.positions, anchor);
       else
-        lloydStep(ti, surface, samples, o, r.bridging, r.positions);
+        lloydStep(ti, surface, samples, o, r.bridging, r.positions, anchor);
     iterations += steps;
   };
 
@@ -482,11 +536,11 @@ ImplosionResult implode(const std::vector<TessellatedSphere>& hierarchy,
   r.positions = o.start_radius * coarse.directions;
   for (int s = 0; s < o.coarse_iterations; ++s) {
     const double fade = 1.0 - static_cast<double>(s) / o.coarse_iterations;
-    deformStep(coarse.neighbors, surface, o, o.normal_weight * fade, r.positions);
+    deformStep(coarse.neighbors, surface, o, o.normal_weight * fade, r.positions, anchor);
   }
   iterations += o.coarse_iterations;
   const std::vector<std::array<char, 3>> boundary = boundaryEdges(surface.mesh());
-  r.bridging = bridgingNodes(coarse.neighbors, surface, boundary, o, r.positions, false);
+  r.bridging = bridgingNodes(coarse.neighbors, surface, boundary, o, r.positions, anchor, false);
   spread(coarse, o.coarse_lloyd_iterations);
   // A fold left at one level would become four at the next: repair every level.
   iterations += repairFolds(coarse.neighbors, surface, r.bridging, r.positions, o.fold_repair).rounds;
@@ -495,23 +549,25 @@ ImplosionResult implode(const std::vector<TessellatedSphere>& hierarchy,
   for (int level = first + 1; level <= top; ++level) {
     const TessellatedSphere& ti = hierarchy[level];
     r.positions = refine(hierarchy[level - 1], r.positions);
+    Points inherited(ti.nodeCount(), 3);  // a child's parent's anchor is on S too
+    for (int c = 0; c < ti.nodeCount(); ++c) inherited.row(c) = anchor.row(c / 4);
+    anchor.swap(inherited);
     std::vector<char> bridging(ti.nodeCount());
     for (int c = 0; c < ti.nodeCount(); ++c) bridging[c] = r.bridging[c / 4];
     r.bridging.swap(bridging);
+    rejoin(ti, surface, boundary, o, r.positions, anchor, r.bridging);
     for (int s = 0; s < o.level_iterations; ++s)
-      relaxOnSurface(ti.neighbors, surface, o, r.bridging, r.positions);
+      relaxOnSurface(ti.neighbors, surface, o, r.bridging, r.positions, anchor);
     iterations += o.level_iterations;
     spread(ti, o.lloyd_iterations);
     iterations += repairFolds(ti.neighbors, surface, r.bridging, r.positions, o.fold_repair).rounds;
   }
 
-  // Bridging nodes that reached S after all rejoin it; then the final relax-and-project and
-  // the local repair of folds.
+  // The final relax-and-project and the local repair of folds.
   const TessellatedSphere& ti = hierarchy[top];
-  const std::vector<char> far = bridgingNodes(ti.neighbors, surface, boundary, o, r.positions, true);
-  for (int i = 0; i < ti.nodeCount(); ++i) r.bridging[i] = r.bridging[i] && far[i];
+  rejoin(ti, surface, boundary, o, r.positions, anchor, r.bridging);
   for (int s = 0; s < o.surface_iterations; ++s)
-    relaxOnSurface(ti.neighbors, surface, o, r.bridging, r.positions);
+    relaxOnSurface(ti.neighbors, surface, o, r.bridging, r.positions, anchor);
   iterations += o.surface_iterations;
   iterations += repairFolds(ti.neighbors, surface, r.bridging, r.positions, o.fold_repair).rounds;
 

@@ -14,7 +14,7 @@ namespace dk {
 struct ImplosionOptions {
   double start_radius = 1.1;       ///< TI starts as the sphere of this radius (encloses S)
   int coarse_level = 2;            ///< the fit starts at min(level, coarse_level), then refines
-  int coarse_iterations = 150;     ///< shrink iterations at the coarse level
+  int coarse_iterations = 80;      ///< shrink iterations at the coarse level
   int level_iterations = 10;       ///< relax-and-project iterations at each finer level
   int surface_iterations = 12;     ///< final relax-and-project iterations on S
   double step_cap = 0.5;           ///< largest move of the external force per iteration
@@ -27,7 +27,7 @@ struct ImplosionOptions {
   /// (cosine below bridge_cosine) bridges too: a membrane across a hole, near its rim.
   double on_surface_distance = 0.05;
   double bridge_cosine = 0.5;      ///< cosine of the largest normal disagreement of a node on S
-  int coarse_lloyd_iterations = 30;   ///< restricted Lloyd iterations on S at the coarse level
+  int coarse_lloyd_iterations = 15;   ///< restricted Lloyd iterations on S at the coarse level
   int lloyd_iterations = 3;        ///< restricted Lloyd iterations on S at each finer level
   double lloyd_weight = 0.7;       ///< step towards the centroid of the node's cell on S
   double lloyd_regularization = 0.1;  ///< tangential relaxation during Lloyd (keeps order)

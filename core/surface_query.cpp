@@ -143,8 +143,19 @@ ClosestPoint SurfaceQuery::closestPoint(const Eigen::Vector3d& p,
   return closestPointImpl(p, &normal);
 }
 
+ClosestPoint SurfaceQuery::closestPoint(const Eigen::Vector3d& p, const Eigen::Vector3d& normal,
+                                        double radius) const {
+  if (radius >= 0.0 && radius < std::numeric_limits<double>::infinity()) {
+    // A sphere that holds the answer culls almost all of the BVH; the answer is the same as
+    // the unbounded query's (every triangle within the radius is still visited).
+    const ClosestPoint bounded = closestPointImpl(p, &normal, radius);
+    if (bounded.triangle >= 0 && bounded.distance <= radius) return bounded;
+  }
+  return closestPointImpl(p, &normal);
+}
+
 ClosestPoint SurfaceQuery::closestPointImpl(const Eigen::Vector3d& p,
-                                            const Eigen::Vector3d* normal) const {
+                                            const Eigen::Vector3d* normal, double radius) const {
   PointQueryState state{&impl_->mesh, &impl_->face_normals, p, {}};
   state.preferred_normal = normal;
   RTCPointQuery query;
@@ -152,11 +163,15 @@ ClosestPoint SurfaceQuery::closestPointImpl(const Eigen::Vector3d& p,
   query.y = static_cast<float>(p.y());
   query.z = static_cast<float>(p.z());
   query.time = 0.f;
-  query.radius = std::numeric_limits<float>::infinity();
+  const bool bounded = radius < std::numeric_limits<double>::infinity();
+  // Padded as in the callback, so that float rounding never culls a triangle within radius.
+  query.radius = bounded ? std::nextafter(static_cast<float>(radius + kTieDistance) * 1.0001f + 1e-7f,
+                                          std::numeric_limits<float>::max())
+                         : std::numeric_limits<float>::infinity();
   RTCPointQueryContext context;
   rtcInitPointQueryContext(&context);
   rtcPointQuery(impl_->scene, &query, &context, closestPointCallback, &state);
-  if (state.best.triangle < 0) {
+  if (state.best.triangle < 0 && !bounded) {
     // Cannot happen for a finite query on a non-empty mesh; fall back to brute force rather
     // than return nonsense if Embree culled everything (e.g. a NaN query).
     for (int t = 0; t < impl_->mesh.triangleCount(); ++t) {

@@ -2,6 +2,7 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <limits>
 #include <memory>
 
 #include "core/triangle_mesh.h"
@@ -48,6 +49,12 @@ class SurfaceQuery {
   /// there opposes the surface only if it opposes every face meeting at its closest point.
   ClosestPoint closestPoint(const Eigen::Vector3d& p, const Eigen::Vector3d& normal) const;
 
+  /// The same answer, faster when `radius` is at least the distance from p to the mesh (a
+  /// bound such as p's distance to any point known to lie on the mesh): only triangles
+  /// within it are visited. A radius too small costs a second, unbounded query.
+  ClosestPoint closestPoint(const Eigen::Vector3d& p, const Eigen::Vector3d& normal,
+                            double radius) const;
+
   /// The first hit of the ray origin + t * direction with t in (t_min, t_max]. `direction` is
   /// normalised first, so t is a distance.
   RayHit castRay(const Eigen::Vector3d& origin, const Eigen::Vector3d& direction,
@@ -57,7 +64,8 @@ class SurfaceQuery {
   const TriangleMesh& mesh() const;
 
  private:
-  ClosestPoint closestPointImpl(const Eigen::Vector3d& p, const Eigen::Vector3d* normal) const;
+  ClosestPoint closestPointImpl(const Eigen::Vector3d& p, const Eigen::Vector3d* normal,
+                                double radius = std::numeric_limits<double>::infinity()) const;
   struct Impl;
   std::unique_ptr<Impl> impl_;
 };

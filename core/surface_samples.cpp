@@ -67,37 +67,48 @@ uint32_t mortonCode(uint32_t x, uint32_t y, uint32_t z) {
 
 }  // namespace
 
-SurfaceSamples evenSamples(const TriangleMesh& mesh, int count) {
-  if (count <= 0) throw std::invalid_argument("evenSamples: count must be positive");
+EvenSampler::EvenSampler(const TriangleMesh& mesh) : mesh_(mesh) {
   const int nt = mesh.triangleCount();
-  std::vector<double> areas(nt);
+  areas_.resize(nt);
   Points centroids(nt, 3);
   for (int t = 0; t < nt; ++t) {
     const Eigen::Vector3d a = mesh.vertices.row(mesh.triangles(t, 0));
     const Eigen::Vector3d b = mesh.vertices.row(mesh.triangles(t, 1));
     const Eigen::Vector3d c = mesh.vertices.row(mesh.triangles(t, 2));
-    areas[t] = 0.5 * (b - a).cross(c - a).norm();
+    areas_[t] = 0.5 * (b - a).cross(c - a).norm();
     centroids.row(t) = (a + b + c) / 3.0;
+    total_ += areas_[t];
   }
-  double total = 0.0;
-  for (double a : areas) total += a;
-  const double unit = total / count;  // the area one sample stands for
+  if (nt == 0) return;
   const Eigen::RowVector3d low = centroids.colwise().minCoeff();
   const Eigen::RowVector3d extent = (centroids.colwise().maxCoeff() - low).cwiseMax(1e-300);
-  std::vector<std::pair<uint32_t, int>> order(nt);
+  std::vector<std::pair<uint32_t, int>> keyed;
+  keyed.reserve(nt);
   for (int t = 0; t < nt; ++t) {
+    if (!(areas_[t] > 0.0)) continue;
     const Eigen::RowVector3d q = (centroids.row(t) - low).cwiseQuotient(extent) * 1023.0;
-    order[t] = {mortonCode(static_cast<uint32_t>(q.x()), static_cast<uint32_t>(q.y()),
-                           static_cast<uint32_t>(q.z())),
-                t};
+    keyed.emplace_back(mortonCode(static_cast<uint32_t>(q.x()), static_cast<uint32_t>(q.y()),
+                                  static_cast<uint32_t>(q.z())),
+                       t);
   }
-  std::sort(order.begin(), order.end());
+  std::sort(keyed.begin(), keyed.end());
+  order_.reserve(keyed.size());
+  for (const auto& [code, t] : keyed) order_.push_back(t);
+}
+
+SurfaceSamples evenSamples(const TriangleMesh& mesh, int count) {
+  return EvenSampler(mesh).sample(count);
+}
+
+SurfaceSamples EvenSampler::sample(int count) const {
+  if (count <= 0) throw std::invalid_argument("evenSamples: count must be positive");
+  const TriangleMesh& mesh = mesh_;
+  const double unit = total_ / count;  // the area one sample stands for
   std::vector<std::pair<int, int>> picks;  // (triangle, k): a k x k grid, or k = 0: centroid
   double accumulated = 0.5;  // the systematic picks sit half a step in
   long rows = 0;
-  for (const auto& [code, t] : order) {
-    if (!(areas[t] > 0.0)) continue;
-    const double share = areas[t] / unit;
+  for (int t : order_) {
+    const double share = areas_[t] / unit;
     if (share >= 0.5) {
       const int k = static_cast<int>(std::ceil(std::sqrt(share)));
       picks.emplace_back(t, k);
@@ -135,7 +146,7 @@ SurfaceSamples evenSamples(const TriangleMesh& mesh, int count) {
       emit(1.0 / 3.0, 1.0 / 3.0, unit);
       continue;
     }
-    const double w = areas[t] / (static_cast<double>(k) * k);
+    const double w = areas_[t] / (static_cast<double>(k) * k);
     for (int i = 0; i < k; ++i)
       for (int j = 0; i + j < k; ++j) {
         emit((i + 1.0 / 3.0) / k, (j + 1.0 / 3.0) / k, w);

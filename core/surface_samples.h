@@ -2,6 +2,7 @@
 #pragma once
 
 #include <cstdint>
+#include <vector>
 
 #include "core/triangle_mesh.h"
 
@@ -28,5 +29,20 @@ SurfaceSamples sampleSurface(const TriangleMesh& mesh, int count, uint32_t seed 
 /// (random picks clump, and a Lloyd step's centroids inherit the clumps). Weights are the
 /// areas the samples stand for. Throws std::invalid_argument unless count > 0.
 SurfaceSamples evenSamples(const TriangleMesh& mesh, int count);
+
+/// evenSamples for repeated draws from one mesh: the areas and the Morton order are computed
+/// once. Keeps a reference to `mesh`, which must outlive it.
+class EvenSampler {
+ public:
+  explicit EvenSampler(const TriangleMesh& mesh);
+  /// The samples evenSamples(mesh, count) returns.
+  SurfaceSamples sample(int count) const;
+
+ private:
+  const TriangleMesh& mesh_;
+  std::vector<double> areas_;  ///< per triangle
+  std::vector<int> order_;     ///< triangles of positive area in Morton order of centroids
+  double total_ = 0.0;         ///< surface area
+};
 
 }  // namespace dk

@@ -1,0 +1,76 @@
+#include "core/fold_repair.h"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+
+#include "tests/core/test_shapes.h"
+
+namespace dk {
+namespace {
+
+// TI at level 3 on a fine sphere (its nodes projected onto it), with `count` nodes each pushed
+// across its first neighbour: the neighbours' normals turn inside out.
+struct FoldedSphere {
+  TessellatedSphere ti = buildTessellatedSphere(3);
+  SurfaceQuery surface{test::makeUvSphere(64, 128)};
+  Points x;
+  explicit FoldedSphere(int count) {
+    x.resize(ti.nodeCount(), 3);
+    for (int i = 0; i < ti.nodeCount(); ++i)
+      x.row(i) = surface.closestPoint(ti.directions.row(i).transpose()).point;
+    for (int f = 0; f < count; ++f) {
+      const int i = 97 * f + 11, a = ti.neighbors(i, 0);
+      const Eigen::Vector3d across = 2.0 * x.row(a) - x.row(i);
+      x.row(i) = surface.closestPoint(across).point;
+    }
+  }
+  int folds(const std::vector<char>& bridging) const {
+    const std::vector<char> f = foldedNodes(ti.neighbors, surface, x);
+    int count = 0;
+    for (size_t i = 0; i < f.size(); ++i) count += f[i] && !bridging[i];
+    return count;
+  }
+};
+
+TEST(FoldRepair, ProjectionRoundsUnfoldPushedNodesOnTheSurface) {
+  FoldedSphere s(5);
+  std::vector<char> bridging(s.ti.nodeCount(), 0);
+  ASSERT_GT(s.folds(bridging), 0);
+  const FoldRepairReport r = repairFolds(s.ti.neighbors, s.surface, bridging, s.x);
+  EXPECT_GT(r.folded_before, 0);
+  EXPECT_EQ(r.folded_after, 0);
+  EXPECT_EQ(r.released, 0);
+  EXPECT_EQ(s.folds(bridging), 0);
+  for (int i = 0; i < s.ti.nodeCount(); ++i)
+    ASSERT_LT(s.surface.closestPoint(s.x.row(i).transpose()).distance, 1e-9) << "node " << i;
+}
+
+TEST(FoldRepair, MembraneFallbackLeavesNoFoldOnTheSurface) {
+  // No projection rounds: only the membrane fallback works. Released nodes either go back onto
+  // the surface unfolded or stay off it, bridging.
+  FoldedSphere s(5);
+  std::vector<char> bridging(s.ti.nodeCount(), 0);
+  FoldRepairOptions o;
+  o.max_rounds = 0;
+  const FoldRepairReport r = repairFolds(s.ti.neighbors, s.surface, bridging, s.x, o);
+  EXPECT_EQ(r.folded_after, 0);
+  EXPECT_EQ(s.folds(bridging), 0);
+  EXPECT_EQ(std::count(bridging.begin(), bridging.end(), 1), r.released);
+  for (int i = 0; i < s.ti.nodeCount(); ++i)
+    if (!bridging[i])
+      ASSERT_LT(s.surface.closestPoint(s.x.row(i).transpose()).distance, 1e-9) << "node " << i;
+}
+
+TEST(FoldRepair, LeavesAnUnfoldedFitAlone) {
+  FoldedSphere s(0);
+  const Points before = s.x;
+  std::vector<char> bridging(s.ti.nodeCount(), 0);
+  const FoldRepairReport r = repairFolds(s.ti.neighbors, s.surface, bridging, s.x);
+  EXPECT_EQ(r.folded_before, 0);
+  EXPECT_EQ(r.rounds, 0);
+  EXPECT_EQ(s.x, before);
+}
+
+}  // namespace
+}  // namespace dk
