@@ -1,6 +1,7 @@
 // `analyze` stage by stage on a ~70k-triangle scan (issue: MWS model) and the grasp stages
 // (issue: kernels and grasps). Run: build/bench/analyze_bench [--benchmark_filter=...]
-// Counters are milliseconds per stage (mean over iterations) and peak resident memory.
+// Counters are milliseconds per stage (mean over iterations), the process's CPU time per run
+// (all threads) and peak resident memory.
 #include <benchmark/benchmark.h>
 #include <sys/resource.h>
 
@@ -10,6 +11,15 @@
 #include "app/analysis.h"
 
 namespace {
+
+// CPU time of the whole process (every thread), milliseconds: under load from other processes
+// it stays close to what an idle machine would measure, while wall time does not.
+double processCpuMs() {
+  rusage usage{};
+  getrusage(RUSAGE_SELF, &usage);
+  return 1e3 * (usage.ru_utime.tv_sec + usage.ru_stime.tv_sec) +
+         1e-3 * (usage.ru_utime.tv_usec + usage.ru_stime.tv_usec);
+}
 
 double peakRssMb() {
   rusage usage{};
@@ -23,6 +33,7 @@ void analyzeStages(benchmark::State& state, const std::string& mesh) {
   options.model.level = static_cast<int>(state.range(0));
   std::map<std::string, double> sum;
   long long evaluated = 0, total = 0;
+  const double cpu_start = processCpuMs();
   for (auto _ : state) {
     const dk::Analysis a = dk::analyze(options);
     for (const auto& [stage, ms] : a.timings_ms) sum[stage] += ms;
@@ -30,6 +41,8 @@ void analyzeStages(benchmark::State& state, const std::string& mesh) {
     total = a.grasps.search.pairs_total;
     benchmark::DoNotOptimize(a.grasps.search.top.data());
   }
+  state.counters["process_cpu_ms"] =
+      (processCpuMs() - cpu_start) / static_cast<double>(state.iterations());
   for (const auto& [stage, ms] : sum)
     state.counters[stage + "_ms"] = ms / static_cast<double>(state.iterations());
   state.counters["grasp_stages_ms"] =

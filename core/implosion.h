@@ -23,10 +23,10 @@ struct ImplosionOptions {
   double normal_weight = 0.1;      ///< weight of the normal smoothing (resists spikes)
   double area_exponent = 0.5;      ///< relaxation weights: neighbour area^exponent (0: uniform)
   double bridge_distance = 0.5;    ///< a node farther than this from S after the fit bridges
-  /// A node off S by more than this whose normal disagrees with S's at its closest point
-  /// (cosine below bridge_cosine) bridges too: a membrane across a hole, near its rim.
+  /// A node off S by more than this whose closest point is on a rim of S (a hole), or whose
+  /// normal disagrees with S's there (cosine below bridge_cosine), bridges too.
   double on_surface_distance = 0.05;
-  double bridge_cosine = 0.5;      ///< cosine of the largest normal disagreement of a node on S
+  double bridge_cosine = 0.5;      ///< that cosine: 0.5, a disagreement of more than 60 degrees
   int coarse_lloyd_iterations = 15;   ///< restricted Lloyd iterations on S at the coarse level
   int lloyd_iterations = 3;        ///< restricted Lloyd iterations on S at each finer level
   double lloyd_weight = 0.7;       ///< step towards the centroid of the node's cell on S

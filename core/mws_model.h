@@ -18,8 +18,8 @@ struct MwsOptions {
   int level = 3;               ///< TI subdivision level, 2..6 (320 ... 81920 nodes)
   int max_cone_order = 10;     ///< cone curvature orders 1..max_cone_order
   ImplosionOptions implosion;  ///< the fit
-  /// When the shrink-wrap leaves folded nodes on a closed genus-0 surface, also fit from its
-  /// spherical parameterisation and keep the better fit (spec §3's fallback).
+  /// When the shrink-wrap leaves folded or bridging nodes on a closed genus-0 surface, also fit
+  /// through its spherical parameterisation and keep the better fit (spec §3's fallback).
   bool spherical_fallback = true;
   SphericalFitOptions spherical_fit;  ///< the fallback's fit
 };

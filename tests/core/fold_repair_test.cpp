@@ -58,8 +58,9 @@ TEST(FoldRepair, MembraneFallbackLeavesNoFoldOnTheSurface) {
   EXPECT_EQ(s.folds(bridging), 0);
   EXPECT_EQ(std::count(bridging.begin(), bridging.end(), 1), r.released);
   for (int i = 0; i < s.ti.nodeCount(); ++i)
-    if (!bridging[i])
+    if (!bridging[i]) {
       ASSERT_LT(s.surface.closestPoint(s.x.row(i).transpose()).distance, 1e-9) << "node " << i;
+    }
 }
 
 TEST(FoldRepair, LeavesAnUnfoldedFitAlone) {

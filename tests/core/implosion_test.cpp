@@ -152,7 +152,9 @@ TEST(Implosion, IsDeterministic) {
 void expectNoBridgeInAnyGrasp(const test::TestObject& o) {
   const std::vector<char>& bridging = o.model.fit.bridging;
   for (int i = 0; i < o.model.nodeCount(); ++i)
-    if (bridging[i]) ASSERT_FALSE(o.grasps.field.eligible[i]) << "bridging node " << i;
+    if (bridging[i]) {
+      ASSERT_FALSE(o.grasps.field.eligible[i]) << "bridging node " << i;
+    }
   for (const Grasp& g : o.grasps.search.top)
     EXPECT_FALSE(bridging[g.p] || bridging[g.q]) << "grasp " << g.p << "-" << g.q;
   for (const KernelPairGrasps& k : o.grasps.search.kernel_pairs)
@@ -177,7 +179,9 @@ TEST(Implosion, TorusHoleIsBridgedAndNeverGrasped) {
       ++over_hole;
       EXPECT_TRUE(fit.bridging[i]) << "node " << i << " spans the hole but is not bridging";
     }
-    if (fit.bridging[i]) EXPECT_LT(radial, hole + spacing) << "bridging node " << i << " off the hole";
+    if (fit.bridging[i]) {
+      EXPECT_LT(radial, hole + spacing) << "bridging node " << i << " off the hole";
+    }
   }
   EXPECT_GT(over_hole, 10);
   EXPECT_GE(fit.quality.bridging_nodes, over_hole);

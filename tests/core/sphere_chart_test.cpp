@@ -92,7 +92,9 @@ TEST(SphericalFit, CoversTheDinoBetterThanTheConformalMap) {
   EXPECT_LT(fit.quality.coverage_mean, 0.6 * start.quality.coverage_mean);
   EXPECT_LT(fit.quality.coverage_max, start.quality.coverage_max);
   for (int i = 0; i < hierarchy.back().nodeCount(); ++i)
-    if (!fit.bridging[i]) ASSERT_LT(fit.node_distance[i], 1e-9) << "node " << i;
+    if (!fit.bridging[i]) {
+      ASSERT_LT(fit.node_distance[i], 1e-9) << "node " << i;
+    }
 }
 
 }  // namespace
