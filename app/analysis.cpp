@@ -92,8 +92,12 @@ Analysis analyze(const AnalysisOptions& options) {
   a.timings_ms["kernels"] = a.grasps.timings.kernels_ms;
   a.timings_ms["safety"] = a.grasps.timings.safety_ms;
   a.timings_ms["search"] = a.grasps.timings.search_ms;
-  if (a.grasps.search.top.empty())
-    a.warnings.push_back("no force-closure pair between two kernels: the grasp list is empty");
+  if (a.grasps.search.top.empty()) {
+    const bool gripper = options.grasp.gripper.width > 0 || options.grasp.search.max_width < 1e300;
+    a.warnings.push_back(gripper ? "no force-closure pair between two kernels that the gripper "
+                                   "can reach: the grasp list is empty"
+                                 : "no force-closure pair between two kernels: the grasp list is empty");
+  }
 
   a.timings_ms["total"] = msSince(start);
   return a;

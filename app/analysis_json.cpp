@@ -35,6 +35,7 @@ json inputJson(const Analysis& a) {
                   {"unused_vertices_removed", a.load.unused_vertices_removed},
                   {"degenerate_faces_dropped", a.load.degenerate_faces_dropped},
                   {"duplicate_faces_dropped", a.load.duplicate_faces_dropped},
+                  {"fin_faces_dropped", a.load.fin_faces_dropped},
                   {"faces_flipped", a.orientation.faces_flipped}};
   j["notes"] = a.load.notes;
   j["warnings"] = a.warnings;

@@ -2,6 +2,7 @@
 
 #include <chrono>
 #include <cmath>
+#include <cstdio>
 #include <string>
 
 #include "core/errors.h"
@@ -13,10 +14,19 @@ double msSince(std::chrono::steady_clock::time_point start) {
   return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
 }
 
-void requireRange(double value, double lo, double hi, const char* name) {
+// Shortest text that reads back as the same number: "0.5", "100", "1e-07" (std::to_string would
+// print "100.000000", and an int option as a double).
+std::string shortNumber(double v) {
+  char text[32];
+  std::snprintf(text, sizeof text, "%.15g", v);
+  return text;
+}
+
+template <typename T>
+void requireRange(T value, T lo, T hi, const char* name) {
   if (!(value >= lo && value <= hi))
-    throw UsageError(std::string(name) + " must be in [" + std::to_string(lo) + ", " +
-                     std::to_string(hi) + "], got " + std::to_string(value));
+    throw UsageError(std::string(name) + " must be in [" + shortNumber(lo) + ", " +
+                     shortNumber(hi) + "], got " + shortNumber(value));
 }
 }  // namespace
 

@@ -3,6 +3,7 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <random>
@@ -94,7 +95,8 @@ std::vector<double> significant(const Analysis& a) {
 // them, and the kernel regions (hence ρ) follow TI's quantisation of the normals. Asserted:
 // the paper's invariants, count within 4 and amplitudes within 5 points (the measured worst
 // case of 4 similarities is 3 and 3.7, docs/invariance.md). The best grasp's displacement and
-// F are measured and printed, not asserted: they move by up to 8 wave-fronts and 46 % here.
+// F are measured and printed, not asserted: they move by up to 5 wave-fronts and 46 % here.
+// What is asserted of the best grasp is that its geometry (α, λ) survives the motion.
 // On objects with a unique optimum the best grasp stays within one wave-front, and that is
 // asserted (direction_kernels_test, BoxBestGraspIsInvariantWithinOneWaveFront).
 class FreeFormInvariance : public ::testing::TestWithParam<const char*> {};
@@ -144,6 +146,32 @@ TEST_P(FreeFormInvariance, KernelsAndBestGraspBarelyMove) {
     for (const Grasp& g : base.grasps.search.top) nearest_top = std::min(nearest_top, distance({p, q}, contacts(base, g)));
     const double literal = distance({p, q}, contacts(base, base.grasps.search.top.front()));
     const double f0 = base.grasps.search.top.front().quality.quality;
+
+    // Where the ranking moves, the geometry must not: the original best pair, taken to the
+    // moved model's nearest nodes, keeps its facing angle within TI's angular resolution at
+    // L = 3 (0.1 rad between neighbouring TI directions) and its line's distance from the
+    // centre within one node spacing. What moves is label-based: ρ counts complete
+    // wave-fronts inside a kernel region and σ asks for two regions, and the regions of a
+    // free-form object are fragmented, so a contact on a region's border gets ρ = 0.
+    auto nearestNode = [&](const Eigen::Vector3d& x_base_input) {
+      const Eigen::Vector3d x = a.normalization.toUnit(s * (r * x_base_input) + t);
+      Eigen::Index node = 0;
+      (a.grasps.field.positions.rowwise() - x.transpose()).rowwise().squaredNorm().minCoeff(&node);
+      return static_cast<int>(node);
+    };
+    const Grasp& original = base.grasps.search.top.front();
+    const auto [p0, q0] = contacts(base, original);
+    const int mp = nearestNode(p0), mq = nearestNode(q0);
+    ASSERT_NE(mp, mq);
+    const PairQuality there = evaluatePair(a.grasps.field, std::min(mp, mq), std::max(mp, mq),
+                                           a.grasp_options.quality);
+    EXPECT_NEAR(there.features.alpha, original.quality.features.alpha, 0.1) << GetParam();
+    EXPECT_NEAR(there.features.lambda, original.quality.features.lambda,
+                base.model.fit.quality.spacing_mean) << GetParam();
+    std::cout << GetParam() << " trial " << trial << ": the original best pair in the moved model: F "
+              << there.quality << " (F_rho " << there.factors.rho << ", F_sigma " << there.factors.sigma
+              << ", alpha " << there.features.alpha << " vs " << original.quality.features.alpha
+              << ", lambda " << there.features.lambda << " vs " << original.quality.features.lambda << ")\n";
     std::cout << GetParam() << " trial " << trial << ": significant kernels " << reference.size()
               << " -> " << amplitudes.size() << ", largest amplitude change " << max_change
               << " points; best F " << f0 << " -> " << best.quality.quality << "; best grasp moved "
@@ -186,22 +214,39 @@ TEST(Analysis, MaxOpeningRejectsWiderPairs) {
   }
 }
 
+// Grasps of both strategies whose contacts both lie on the spool's core: radius 0.23 between
+// the flanges at x = -0.164 and 0.125 (input units, axis x; see gripper_clearance_test.cpp).
+int coreGrasps(const Analysis& a) {
+  auto onCore = [&](int node) {
+    const Eigen::Vector3d x = a.normalization.toInput(a.grasps.field.positions.row(node).transpose());
+    return x.x() > -0.164 && x.x() < 0.125 && std::hypot(x.y(), x.z()) < 0.25;
+  };
+  int count = 0;
+  for (const Grasp& g : a.grasps.search.top) count += onCore(g.p) && onCore(g.q);
+  for (const KernelPairGrasps& kp : a.grasps.search.kernel_pairs)
+    for (const Grasp& g : kp.grasps) count += onCore(g.p) && onCore(g.q);
+  return count;
+}
+
 TEST(Analysis, FingersTooWideForTheSpoolCoreAreRejected) {
-  // The spool (1 unit tall): its core sits between two flanges. Thin fingers can grasp
-  // across the core; fingers wider than the gap between the flanges cannot.
+  // Thin fingers grasp across the core; fingers wider than the 0.289 gap between the flanges
+  // cannot reach it.
   GraspOptions thin, wide;
-  thin.gripper.width = 0.02;
+  thin.gripper.width = 0.02;  // input units
   thin.gripper.depth = 0.1;
-  wide.gripper.width = 0.6;
+  wide.gripper.width = 0.35;  // and long: depth + width/2 > the gap (gripper_clearance_test.cpp)
   wide.gripper.depth = 0.3;
-  const Analysis a = run("spool.off", 3, thin), b = run("spool.off", 3, wide);
-  ASSERT_FALSE(a.grasps.search.top.empty());
-  // Whatever the wide gripper keeps, the thin one keeps too (it is a subset of reachable pairs).
-  EXPECT_LT(b.grasps.search.top.size() + b.grasps.search.kernel_pairs.size(),
-            a.grasps.search.top.size() + a.grasps.search.kernel_pairs.size() + 1);
-  const Analysis none = run("spool.off", 3);
-  EXPECT_NE(none.grasps.search.top.front().p * 100000 + none.grasps.search.top.front().q,
-            b.grasps.search.top.empty() ? -1 : b.grasps.search.top.front().p * 100000 + b.grasps.search.top.front().q);
+  const Analysis free = run("spool.off", 3), a = run("spool.off", 3, thin), b = run("spool.off", 3, wide);
+  EXPECT_GT(coreGrasps(free), 0);
+  EXPECT_GT(coreGrasps(a), 0);
+  EXPECT_EQ(coreGrasps(b), 0);
+  // Nor can these fingers reach anything else with F > 0 (the flange face's annulus around the
+  // hub is narrower than they are), and the warning says why the list is empty.
+  EXPECT_LT(b.grasps.search.top.size(), a.grasps.search.top.size());
+  if (b.grasps.search.top.empty())
+    EXPECT_NE(std::find_if(b.warnings.begin(), b.warnings.end(),
+                           [](const std::string& w) { return w.find("gripper") != std::string::npos; }),
+              b.warnings.end());
 }
 
 }  // namespace

@@ -2,6 +2,8 @@
 
 #include <gtest/gtest.h>
 
+#include "core/errors.h"
+#include "core/grasp_synthesis.h"
 #include "tests/core/test_pipeline.h"
 #include "tests/core/test_shapes.h"
 
@@ -114,6 +116,31 @@ TEST(GraspSearch, PrunesAtLeastAHundredfoldAtLevelFour) {
   const SearchResult& s = object.grasps.search;
   EXPECT_EQ(s.pairs_total, 5120LL * 5119 / 2);
   EXPECT_GT(s.pairs_total, 100 * s.pairs_evaluated) << "evaluated " << s.pairs_evaluated;
+}
+
+}  // namespace
+}  // namespace dk
+
+namespace dk {
+namespace {
+
+TEST(GraspOptionsValidation, NamesTheOptionAndPrintsNumbersAsGiven) {
+  GraspOptions o;
+  o.search.top_k = -1;
+  try {
+    validate(o);
+    FAIL() << "--top -1 was accepted";
+  } catch (const UsageError& e) {
+    EXPECT_STREQ(e.what(), "--top must be in [0, 100000], got -1");
+  }
+  o = {};
+  o.quality.mu = 12.5;
+  try {
+    validate(o);
+    FAIL() << "--mu 12.5 was accepted";
+  } catch (const UsageError& e) {
+    EXPECT_STREQ(e.what(), "--mu must be in [0, 10], got 12.5");
+  }
 }
 
 }  // namespace
