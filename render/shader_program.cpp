@@ -22,6 +22,16 @@ GLenum stageOf(std::string_view name) {
   throw std::invalid_argument("shader '" + std::string(name) + "' is neither .vert nor .frag");
 }
 
+// The info log of a shader or a program, read with its pair of GL entry points.
+template <typename GetIv, typename GetInfoLog>
+std::string infoLog(GLuint object, GetIv getIv, GetInfoLog getInfoLog) {
+  GLint length = 0;
+  getIv(object, GL_INFO_LOG_LENGTH, &length);
+  std::string log(static_cast<size_t>(std::max(length, 1)), '\0');
+  getInfoLog(object, length, nullptr, log.data());
+  return log;
+}
+
 // Returns the shader name; the caller owns it. Throws with the log on a compile error.
 GLuint compile(const GlFunctions& gl, std::string_view name) {
   const std::string_view source = shaderSource(name);
@@ -33,10 +43,7 @@ GLuint compile(const GlFunctions& gl, std::string_view name) {
   GLint ok = GL_FALSE;
   gl.GetShaderiv(shader, GL_COMPILE_STATUS, &ok);
   if (ok != GL_TRUE) {
-    GLint logLength = 0;
-    gl.GetShaderiv(shader, GL_INFO_LOG_LENGTH, &logLength);
-    std::string log(static_cast<size_t>(std::max(logLength, 1)), '\0');
-    gl.GetShaderInfoLog(shader, logLength, nullptr, log.data());
+    const std::string log = infoLog(shader, gl.GetShaderiv, gl.GetShaderInfoLog);
     gl.DeleteShader(shader);
     throw std::runtime_error("shader " + std::string(name) + " does not compile: " + log);
   }
@@ -82,10 +89,7 @@ ShaderProgram::ShaderProgram(const GlContext& context, const ProgramSources& sou
   GLint ok = GL_FALSE;
   gl.GetProgramiv(id_, GL_LINK_STATUS, &ok);
   if (ok != GL_TRUE) {
-    GLint logLength = 0;
-    gl.GetProgramiv(id_, GL_INFO_LOG_LENGTH, &logLength);
-    std::string log(static_cast<size_t>(std::max(logLength, 1)), '\0');
-    gl.GetProgramInfoLog(id_, logLength, nullptr, log.data());
+    const std::string log = infoLog(id_, gl.GetProgramiv, gl.GetProgramInfoLog);
     gl.DeleteProgram(id_);
     id_ = 0;
     throw std::runtime_error("program " + std::string(sources.name) + " (" +

@@ -8,22 +8,13 @@
 #include <utility>
 #include <vector>
 
+#include "tests/core/test_pipeline.h"
+#include "tests/core/test_shapes.h"
+
 namespace dk {
 namespace {
 
-TriangleMesh makeMesh(const std::vector<Eigen::Vector3d>& points,
-                      const std::vector<Eigen::Vector3i>& faces) {
-  TriangleMesh mesh;
-  mesh.vertices.resize(static_cast<Eigen::Index>(points.size()), 3);
-  for (std::size_t i = 0; i < points.size(); ++i) {
-    mesh.vertices.row(static_cast<Eigen::Index>(i)) = points[i].transpose();
-  }
-  mesh.triangles.resize(static_cast<Eigen::Index>(faces.size()), 3);
-  for (std::size_t f = 0; f < faces.size(); ++f) {
-    mesh.triangles.row(static_cast<Eigen::Index>(f)) = faces[f].transpose();
-  }
-  return mesh;
-}
+using test::makeMesh;
 
 // Two triangles of a unit square as a soup: vertices 3 and 4 repeat vertices 2 and 1, moved by
 // `offset` (the diagonal of the square's box is sqrt(2)).

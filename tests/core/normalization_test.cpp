@@ -9,27 +9,14 @@
 
 #include "core/mesh_loading.h"
 #include "core/mesh_topology.h"
+#include "tests/core/test_pipeline.h"
+#include "tests/core/test_shapes.h"
 
 namespace dk {
 namespace {
 
-std::string dataPath(const std::string& name) {
-  return std::string(DKGRASP_TEST_DATA) + "/" + name;
-}
-
-TriangleMesh makeMesh(const std::vector<Eigen::Vector3d>& points,
-                      const std::vector<Eigen::Vector3i>& faces) {
-  TriangleMesh mesh;
-  mesh.vertices.resize(static_cast<Eigen::Index>(points.size()), 3);
-  for (std::size_t i = 0; i < points.size(); ++i) {
-    mesh.vertices.row(static_cast<Eigen::Index>(i)) = points[i].transpose();
-  }
-  mesh.triangles.resize(static_cast<Eigen::Index>(faces.size()), 3);
-  for (std::size_t f = 0; f < faces.size(); ++f) {
-    mesh.triangles.row(static_cast<Eigen::Index>(f)) = faces[f].transpose();
-  }
-  return mesh;
-}
+using test::makeMesh;
+using test::dataPath;
 
 // An irregular, outward-oriented tetrahedron: its volume centroid (the vertex mean) differs
 // from its area-weighted surface centroid.

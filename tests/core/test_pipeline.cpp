@@ -17,8 +17,12 @@ TestObject analyzeMesh(const TriangleMesh& mesh_input, int level, const GraspOpt
   return t;
 }
 
+std::string dataPath(const std::string& name) {
+  return std::string(DKGRASP_TEST_DATA) + "/" + name;
+}
+
 TriangleMesh loadTestMesh(const std::string& name) {
-  TriangleMesh m = loadMesh(std::string(DKGRASP_TEST_DATA) + "/" + name).mesh;
+  TriangleMesh m = loadMesh(dataPath(name)).mesh;
   repairOrientation(m);
   return m;
 }

@@ -22,6 +22,9 @@ struct TestObject {
 TestObject analyzeMesh(const TriangleMesh& mesh_input, int level,
                        const GraspOptions& options = {});
 
+/// The path of a file in tests/data.
+std::string dataPath(const std::string& name);
+
 /// A mesh of tests/data, loaded, cleaned and consistently oriented.
 TriangleMesh loadTestMesh(const std::string& name);
 

@@ -111,4 +111,18 @@ TriangleMesh transformed(const TriangleMesh& mesh, const Eigen::Matrix3d& rotati
   return m;
 }
 
+TriangleMesh makeMesh(const std::vector<Eigen::Vector3d>& points,
+                      const std::vector<Eigen::Vector3i>& faces) {
+  TriangleMesh mesh;
+  mesh.vertices.resize(static_cast<Eigen::Index>(points.size()), 3);
+  for (std::size_t i = 0; i < points.size(); ++i) {
+    mesh.vertices.row(static_cast<Eigen::Index>(i)) = points[i].transpose();
+  }
+  mesh.triangles.resize(static_cast<Eigen::Index>(faces.size()), 3);
+  for (std::size_t f = 0; f < faces.size(); ++f) {
+    mesh.triangles.row(static_cast<Eigen::Index>(f)) = faces[f].transpose();
+  }
+  return mesh;
+}
+
 }  // namespace dk::test

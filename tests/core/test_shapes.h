@@ -1,6 +1,9 @@
 // Small analytic meshes for tests, built in code so every expectation can be derived by hand.
 #pragma once
 
+#include <Eigen/Core>
+#include <vector>
+
 #include "core/triangle_mesh.h"
 
 namespace dk::test {
@@ -18,6 +21,9 @@ TriangleMesh makeUvSphere(int stacks, int slices, double radius = 1.0);
 TriangleMesh makeLPrism();
 /// Triangular prism (a wedge): right triangle in xz (legs 2 and 1), extruded y in [0, 1].
 TriangleMesh makeWedge();
+/// A mesh of the given vertices and triangles (vertex indices).
+TriangleMesh makeMesh(const std::vector<Eigen::Vector3d>& points,
+                      const std::vector<Eigen::Vector3i>& faces);
 /// Applies p -> s * R p + t to every vertex.
 TriangleMesh transformed(const TriangleMesh& mesh, const Eigen::Matrix3d& rotation,
                          const Eigen::Vector3d& translation, double scale);
