@@ -27,6 +27,7 @@ find_package(nlohmann_json 3.11 REQUIRED)
 find_package(CLI11 2.1 REQUIRED)
 find_package(OpenMP REQUIRED)
 find_package(nanoflann 1.4 REQUIRED)
+find_package(Qhull 8.0 REQUIRED)  # Debian's libqhull-dev: the hull behind the grasp ε
 find_package(PkgConfig REQUIRED)
 
 add_subdirectory(core)

@@ -14,4 +14,4 @@ add_library(dkgrasp_core STATIC ${DKGRASP_CORE_SOURCES})
 target_include_directories(dkgrasp_core PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(dkgrasp_core
   PUBLIC Eigen3::Eigen
-  PRIVATE embree nanoflann::nanoflann OpenMP::OpenMP_CXX dkgrasp_warnings)
+  PRIVATE embree nanoflann::nanoflann OpenMP::OpenMP_CXX Qhull::qhull_r dkgrasp_warnings)

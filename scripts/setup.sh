@@ -6,7 +6,7 @@ set -euo pipefail
 packages=(
   build-essential cmake pkg-config python3
   libeigen3-dev libassimp-dev libembree-dev libnanoflann-dev
-  nlohmann-json3-dev libcli11-dev googletest libgtest-dev libbenchmark-dev
+  libqhull-dev nlohmann-json3-dev libcli11-dev googletest libgtest-dev libbenchmark-dev
   # Off-screen GL: OSMesa (Mesa <= 25.0) and EGL surfaceless with Mesa's llvmpipe.
   libosmesa6-dev libegl-dev libegl-mesa0 libgl1-mesa-dri
   # Images and video without Qt: libopencv-dev would drag in Qt5 and VTK (~1 GB).
