@@ -1,5 +1,6 @@
 #include "app/analysis.h"
 
+#include <algorithm>
 #include <chrono>
 #include <cstdio>
 
@@ -37,6 +38,26 @@ void addFitWarnings(const FitQuality& q, int nodes, std::vector<std::string>& wa
                        " (unit frame) from the model: thin parts may be truncated");
 }
 
+// ε of the output grasps only, on the input mesh in the unit frame (O = the origin, R_max its
+// farthest vertex, 1 up to rounding). Each pair takes ~0.3 ms, so the few dozen output
+// grasps cost milliseconds; the search never sees ε.
+void addEpsilons(const SurfaceQuery& surface, Analysis& a) {
+  a.wrench_frame = wrenchFrame(a.mesh_unit, Eigen::Vector3d::Zero());
+  std::vector<std::pair<int, int>> pairs;
+  for (const Grasp& g : a.grasps.search.top) pairs.emplace_back(g.p, g.q);
+  for (const KernelPairGrasps& kp : a.grasps.search.kernel_pairs)
+    for (const Grasp& g : kp.grasps) pairs.emplace_back(g.p, g.q);
+  std::sort(pairs.begin(), pairs.end());
+  pairs.erase(std::unique(pairs.begin(), pairs.end()), pairs.end());
+  std::vector<double> epsilon(pairs.size());
+  const Points& x = a.grasps.field.positions;
+#pragma omp parallel for schedule(dynamic)
+  for (size_t i = 0; i < pairs.size(); ++i)
+    epsilon[i] = pairEpsilon(surface, a.wrench_frame, x.row(pairs[i].first).transpose(),
+                             x.row(pairs[i].second).transpose(), a.epsilon_options);
+  for (size_t i = 0; i < pairs.size(); ++i) a.epsilon[pairs[i]] = epsilon[i];
+}
+
 }  // namespace
 
 void validate(const AnalysisOptions& o) {
@@ -44,6 +65,7 @@ void validate(const AnalysisOptions& o) {
   if (o.load.max_triangles < 1) throw UsageError("--max-triangles must be positive");
   validate(o.model);
   validate(o.grasp);
+  validate(o.epsilon);
 }
 
 Analysis analyze(const AnalysisOptions& options) {
@@ -92,6 +114,10 @@ Analysis analyze(const AnalysisOptions& options) {
   a.timings_ms["kernels"] = a.grasps.timings.kernels_ms;
   a.timings_ms["safety"] = a.grasps.timings.safety_ms;
   a.timings_ms["search"] = a.grasps.timings.search_ms;
+  stage = Clock::now();
+  a.epsilon_options = options.epsilon;
+  addEpsilons(surface, a);
+  a.timings_ms["epsilon"] = msSince(stage);
   if (a.grasps.search.top.empty())
     a.warnings.push_back("no force-closure pair between two kernels: the grasp list is empty");
 

@@ -5,11 +5,13 @@
 #include <string>
 #include <vector>
 
+#include "core/ferrari_canny.h"
 #include "core/grasp_synthesis.h"
 #include "core/mesh_loading.h"
 #include "core/mesh_topology.h"
 #include "core/mws_model.h"
 #include "core/normalization.h"
+#include "core/pair_epsilon.h"
 
 namespace dk {
 
@@ -21,6 +23,8 @@ struct AnalysisOptions {
   /// Kernels, F and the search. Its lengths (search.max_width, gripper) are given here in
   /// INPUT units and converted to the unit frame once the scale is known.
   GraspOptions grasp;
+  /// ε's contact model (independent of F; the CLI sets its μ to F's unless --epsilon-mu).
+  EpsilonOptions epsilon;
 };
 
 /// The results of one object's analysis. Frames: `mesh_input` in the input's own coordinates
@@ -37,6 +41,11 @@ struct Analysis {
   MwsModel model;                   ///< TR
   GraspOptions grasp_options;       ///< as used: lengths in the unit frame
   GraspSynthesis grasps;            ///< kernels, safety distances, ranked pairs
+  EpsilonOptions epsilon_options;   ///< as used
+  WrenchFrame wrench_frame;         ///< ε's torque origin and R_max, unit frame
+  /// Ferrari–Canny ε of every output grasp (strategy 1 and 2) on the input surface, by its
+  /// nodes (p, q), p < q. Only these pairs: ε is never part of the search.
+  std::map<std::pair<int, int>, double> epsilon;
   std::map<std::string, double> timings_ms;  ///< load, normalize, implosion, ..., total
 };
 

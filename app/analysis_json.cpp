@@ -60,7 +60,22 @@ json modelJson(const Analysis& a) {
           {"fit", fit}};
 }
 
-json parametersJson(const Analysis& a) {
+json epsilonParametersJson(const Analysis& a) {
+  const EpsilonOptions& e = a.epsilon_options;
+  return {{"metric", "ferrari-canny-L1"},
+          {"contacts", "soft-finger"},
+          {"mu", e.mu},
+          {"torsion", e.torsion},
+          {"cone_edges", e.cone_edges},
+          {"surface", "input mesh: nearest point to each contact, its face normal"},
+          {"reference", "normalization.centroid"},
+          {"r_max", a.normalization.lengthToInput(a.wrench_frame.r_max)},
+          {"zero_below", kEpsilonZero}};
+}
+
+}  // namespace
+
+json parametersToJson(const Analysis& a) {
   const GraspOptions& g = a.grasp_options;
   const double to_input = 1.0 / a.normalization.scale;
   auto input_length = [&](double unit) {
@@ -88,8 +103,22 @@ json parametersJson(const Analysis& a) {
       {"finger_depth", g.gripper.depth * to_input},
       {"contact_normals", "tr-node"},
       {"kernel_normal_for_angles", "normal_refined"},
+      {"epsilon", epsilonParametersJson(a)},
       {"units", "input for positions and widths; unit frame for lambda and rho"}};
 }
+
+json pairQualityToJson(const PairQuality& quality) {
+  const PairFeatures& x = quality.features;
+  const PairFactors& F = quality.factors;
+  return {{"features",
+           {{"tau", x.tau}, {"sigma", x.sigma}, {"alpha", x.alpha}, {"lambda", x.lambda},
+            {"chi", x.chi}, {"rho", x.rho}}},
+          {"factors",
+           {{"F_tau", F.tau}, {"F_sigma", F.sigma}, {"F_alpha", F.alpha}, {"F_lambda", F.lambda},
+            {"F_chi", F.chi}, {"F_rho", F.rho}}}};
+}
+
+namespace {
 
 json kernelsJson(const Analysis& a) {
   json list = json::array();
@@ -108,10 +137,11 @@ json kernelsJson(const Analysis& a) {
 json graspJson(const Analysis& a, const Grasp& g, int rank) {
   const GraspField& f = a.grasps.field;
   const Eigen::Vector3d p = f.positions.row(g.p), q = f.positions.row(g.q);
-  const PairFeatures& x = g.quality.features;
-  const PairFactors& F = g.quality.factors;
+  const auto epsilon = a.epsilon.find({g.p, g.q});
+  json quality = pairQualityToJson(g.quality);
   return {{"rank", rank},
           {"quality", g.quality.quality},
+          {"epsilon", epsilon != a.epsilon.end() ? number(epsilon->second) : json(nullptr)},
           {"p", vec3(a.normalization.toInput(p))},
           {"q", vec3(a.normalization.toInput(q))},
           {"normal_p", vec3(f.normals.row(g.p).transpose())},
@@ -119,12 +149,8 @@ json graspJson(const Analysis& a, const Grasp& g, int rank) {
           {"nodes", {g.p, g.q}},
           {"kernels", {f.kernel[g.p], f.kernel[g.q]}},
           {"width", a.normalization.lengthToInput((q - p).norm())},
-          {"features",
-           {{"tau", x.tau}, {"sigma", x.sigma}, {"alpha", x.alpha}, {"lambda", x.lambda},
-            {"chi", x.chi}, {"rho", x.rho}}},
-          {"factors",
-           {{"F_tau", F.tau}, {"F_sigma", F.sigma}, {"F_alpha", F.alpha}, {"F_lambda", F.lambda},
-            {"F_chi", F.chi}, {"F_rho", F.rho}}}};
+          {"features", std::move(quality["features"])},
+          {"factors", std::move(quality["factors"])}};
 }
 
 json graspsJson(const Analysis& a, const std::vector<Grasp>& grasps) {
@@ -186,7 +212,7 @@ nlohmann::json analysisToJson(const Analysis& a, bool per_node) {
   j["normalization"] = {{"centroid", vec3(a.normalization.centroid)},
                         {"scale", a.normalization.scale}};
   j["model"] = modelJson(a);
-  j["parameters"] = parametersJson(a);
+  j["parameters"] = parametersToJson(a);
   j["direction_kernels"] = kernelsJson(a);
   j["grasps"] = graspsJson(a, a.grasps.search.top);
   json pairs = json::array();

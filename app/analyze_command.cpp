@@ -43,6 +43,19 @@ void addAnalysisFlags(CLI::App& command, AnalysisOptions& o) {
                      "finger width in input units (with --finger-depth: clearance check)");
   command.add_option("--finger-depth", g.gripper.depth,
                      "finger depth along the approach, input units");
+  EpsilonOptions& e = o.epsilon;
+  CLI::Option* epsilon_mu =
+      command.add_option("--epsilon-mu", e.mu, "friction coefficient of epsilon (default: --mu)");
+  command.add_option("--torsion", e.torsion,
+                     "epsilon's soft-finger torsion: moment about the normal <= this * R_max * "
+                     "normal force (0: hard fingers)")
+      ->capture_default_str();
+  command.add_option("--cone-edges", e.cone_edges, "edges of epsilon's linearised friction cone")
+      ->capture_default_str();
+  // One friction coefficient for the object unless ε's is given apart.
+  command.parse_complete_callback([&o, epsilon_mu] {
+    if (epsilon_mu->count() == 0) o.epsilon.mu = o.grasp.quality.mu;
+  });
 }
 
 void printWarnings(const Analysis& analysis) {

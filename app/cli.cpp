@@ -11,6 +11,7 @@
 #include "app/analyze_command.h"
 #include "app/output_files.h"
 #include "app/run_command.h"
+#include "app/score_command.h"
 #include "app/sheet_command.h"
 #include "core/errors.h"
 
@@ -25,6 +26,7 @@ int runCli(int argc, char** argv) {
   addAnalyzeCommand(app, run);
   addSheetCommand(app, run);
   addRunCommand(app, run);
+  addScoreCommand(app, run);
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {

@@ -79,11 +79,10 @@ std::optional<double> smallestFacetOffset(const Wrenches& wrenches, const char* 
 }  // namespace
 
 void validate(const EpsilonOptions& o) {
-  if (!(o.mu >= 0.0) || !std::isfinite(o.mu)) throw UsageError("epsilon: --mu must be >= 0");
-  if (!(o.torsion >= 0.0) || !std::isfinite(o.torsion))
-    throw UsageError("epsilon: --torsion must be >= 0");
+  if (!(o.mu >= 0.0 && o.mu <= 10.0)) throw UsageError("--epsilon-mu must be in [0, 10]");
+  if (!(o.torsion >= 0.0 && o.torsion <= 10.0)) throw UsageError("--torsion must be in [0, 10]");
   if (o.cone_edges < 3 || o.cone_edges > 64)
-    throw UsageError("epsilon: --cone-edges must be in 3..64");
+    throw UsageError("--cone-edges must be in 3..64");
 }
 
 Eigen::Matrix<double, 3, Eigen::Dynamic> frictionConeEdges(const Eigen::Vector3d& n,
