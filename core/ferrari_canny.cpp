@@ -129,9 +129,9 @@ double hullEpsilon(const Wrenches& wrenches) {
   const Eigen::JacobiSVD<Eigen::Matrix<double, Eigen::Dynamic, 6>> svd(wrenches.transpose());
   if (svd.singularValues()(5) <= kEpsilonZero) return 0.0;
 
-  // Without merging Qhull is three times faster, and it reports the precision errors that
-  // merging would have resolved (nearly coplanar wrenches, as in symmetric grasps): retry
-  // those with Qhull's default merging.
+  // Without facet merging Qhull is three times faster (coplanar wrenches, as in symmetric
+  // grasps, are then triangulated: the facet planes and offsets are the same). Should it
+  // report a precision error, retry with its default merging, which resolves those.
   std::optional<double> epsilon = smallestFacetOffset(wrenches, "qhull Pp Q0");
   if (!epsilon) epsilon = smallestFacetOffset(wrenches, "qhull Pp");
   if (!epsilon) return 0.0;  // a flat hull (all wrenches in an affine subspace)

@@ -106,6 +106,21 @@ TEST(FerrariCanny, HardFingersGiveZero) {
   EXPECT_GT(ferrariCannyEpsilon(three, Eigen::Vector3d::Zero(), std::sqrt(3.0), o), 0.0);
 }
 
+TEST(FerrariCanny, ThinHullsScaleWithTorsion) {
+  // As γ -> 0 the hull flattens onto the hard-finger hyperplane and ε -> c γ: the ratio must
+  // settle (to second order in γ) however thin the hull, with no precision failure.
+  const std::vector<Contact> contacts = {{{1, 0, 0}, {1, 0, 0}}, {{-1, 0.3, 0}, {-1, 0, 0}}};
+  EpsilonOptions o;
+  o.torsion = 1e-6;
+  const double ratio = ferrariCannyEpsilon(contacts, Eigen::Vector3d::Zero(), 2.0, o) / 1e-6;
+  EXPECT_GT(ratio, 0.1);
+  for (const double gamma : {1e-5, 1e-7, 1e-9, 1e-11}) {
+    o.torsion = gamma;
+    const double eps = ferrariCannyEpsilon(contacts, Eigen::Vector3d::Zero(), 2.0, o);
+    EXPECT_NEAR(eps / gamma, ratio, 1e-4 * ratio) << gamma;
+  }
+}
+
 TEST(FerrariCanny, DegenerateInputsGiveZeroSilently) {
   const EpsilonOptions o;
   testing::internal::CaptureStdout();
