@@ -200,6 +200,9 @@ struct BadPairs {
   const char* expect;
 };
 
+// Names the case in test listings (ctest shows GetParam()).
+void PrintTo(const BadPairs& c, std::ostream* os) { *os << c.name; }
+
 class BadPairsFile : public ScoreCommand, public ::testing::WithParamInterface<BadPairs> {};
 
 TEST_P(BadPairsFile, Exits3WithOneLineNamingTheFileAndLine) {
