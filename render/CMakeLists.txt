@@ -16,10 +16,11 @@
 include(EmbedFiles)
 
 # OpenCV: the Debian -dev packages used here ship no CMake config and no opencv4.pc (those come
-# with libopencv-dev, which pulls in Qt), so the three modules are found by hand.
+# with libopencv-dev, which pulls in Qt), so the modules are found by hand. videoio writes
+# H.264 through FFmpeg (render/video_encoding.cpp).
 find_path(DKGRASP_OPENCV_INCLUDE_DIR opencv2/core.hpp PATH_SUFFIXES opencv4 REQUIRED)
 set(DKGRASP_OPENCV_LIBRARIES "")
-foreach(module core imgproc imgcodecs)
+foreach(module core imgproc imgcodecs videoio)
   find_library(DKGRASP_OPENCV_${module}_LIBRARY opencv_${module} REQUIRED)
   list(APPEND DKGRASP_OPENCV_LIBRARIES ${DKGRASP_OPENCV_${module}_LIBRARY})
 endforeach()
@@ -32,6 +33,8 @@ endif()
 find_package(Freetype REQUIRED)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(DKGRASP_EGL REQUIRED IMPORTED_TARGET egl)
+# Animated WebP: WebPAnimEncoder lives in libwebpmux, WebPAnimDecoder in libwebpdemux.
+pkg_check_modules(DKGRASP_WEBP REQUIRED IMPORTED_TARGET libwebp libwebpmux libwebpdemux)
 # Off builds the EGL backend alone, as on Mesa >= 25.1 where OSMesa no longer exists.
 option(DKGRASP_RENDER_OSMESA "Build the OSMesa GL backend when OSMesa is found" ON)
 if(DKGRASP_RENDER_OSMESA)
@@ -58,7 +61,7 @@ add_library(dkgrasp_render STATIC ${DKGRASP_RENDER_SOURCES} ${DKGRASP_SHADER_CPP
 target_include_directories(dkgrasp_render PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(dkgrasp_render
   PUBLIC Eigen3::Eigen dkgrasp_opencv
-  PRIVATE ${DKGRASP_GL_LIBRARIES} Freetype::Freetype dkgrasp_warnings)
+  PRIVATE ${DKGRASP_GL_LIBRARIES} Freetype::Freetype PkgConfig::DKGRASP_WEBP dkgrasp_warnings)
 if(DKGRASP_OSMESA_FOUND)
   target_compile_definitions(dkgrasp_render PRIVATE DKGRASP_HAVE_OSMESA=1)
 endif()
