@@ -438,6 +438,17 @@ double addSafetyRings(render::Scene& scene, const Analysis& a, int node, double 
   return reach;
 }
 
+// The colour bar of the safety rings' orders WF_1 ... WF_jmax (viridis), nullopt below 2.
+std::optional<render::ColorBarOptions> safetyOrderBar(int jmax) {
+  if (jmax < 2) return std::nullopt;  // WF_1 ... WF_jmax-1 in viridis; WF_jmax is black
+  render::ColorBarOptions bar;
+  bar.colormap = render::Colormap::kViridis;
+  bar.range = {1.0, static_cast<double>(jmax)};
+  bar.label = "order j";
+  bar.targetTicks = std::min(jmax, 6);
+  return bar;
+}
+
 // How the picture of a grasp is set up: the camera looks perpendicular to PQ (both contacts
 // apart on the image) from the side nearest the object views' direction, the object's up at
 // the top; the hand moves across PQ in the image plane, from the side that needs the shorter
@@ -569,12 +580,51 @@ std::string factorLine(const PairQuality& q) {
          fixed(f.rho, 3);
 }
 
+// The glyphs of the grasp of rank `rank` (contacts, normals, PQ, the hand and, with `rings`, the
+// safety rings) added to `scene`, and how to look at them.
+GraspLayer graspGlyphs(render::Scene& scene, const Analysis& a, const ObjectDisplay& d, int rank,
+                       bool rings) {
+  const Grasp& g = a.grasps.search.top.at(static_cast<size_t>(rank - 1));
+  const GraspPose pose = graspPose(a, d, g);
+  const size_t first_hand = scene.grippers.size(), first_arrow = scene.arrows.size();
+  const double contact_radius = 0.035 * d.frame.radius;
+  addGraspGlyphs(scene, pose, contact_radius, contactColor(), true);
+  if (rings) {
+    const auto& order = a.grasps.safety.complete_order;
+    const int max_order =
+        std::max(order[static_cast<size_t>(g.p)], order[static_cast<size_t>(g.q)]);
+    addSafetyRings(scene, a, g.p, 1.5, false, max_order);
+    addSafetyRings(scene, a, g.q, 1.5, false, max_order);
+  }
+  GraspLayer layer;
+  layer.p_unit = pose.p;
+  layer.q_unit = pose.q;
+  layer.approach = pose.approach;
+  layer.view_direction = pose.view_direction;
+  layer.image_up = pose.image_up;
+  // The hand's corners and the normals' tips, so that views can fit them.
+  std::vector<Vec3> extra;
+  for (size_t i = first_hand; i < scene.grippers.size(); ++i)
+    for (const render::OrientedBox& box : render::gripperBoxes(scene.grippers[i]))
+      for (int corner = 0; corner < 8; ++corner) {
+        const Vec3 signs((corner & 1) ? 1 : -1, (corner & 2) ? 1 : -1, (corner & 4) ? 1 : -1);
+        extra.push_back(box.center + box.axes * signs.cwiseProduct(box.halfExtents));
+      }
+  for (size_t i = first_arrow; i < scene.arrows.size(); ++i) {
+    const render::Arrow& arrow = scene.arrows[i];
+    extra.push_back(arrow.origin + arrow.length * arrow.direction.normalized());
+  }
+  layer.fit_points.resize(static_cast<Eigen::Index>(extra.size()), 3);
+  for (size_t i = 0; i < extra.size(); ++i)
+    layer.fit_points.row(static_cast<Eigen::Index>(i)) = extra[i].transpose();
+  return layer;
+}
+
 // The picture of one grasp: the object see-through with the contacts' regions tinted, the
 // glyphs, and the safety rings around both contacts.
 Panel graspPanel(const Analysis& a, const ObjectDisplay& d, int rank) {
   const auto& top = a.grasps.search.top;
   const Grasp& g = top.at(static_cast<size_t>(rank - 1));
-  const GraspPose pose = graspPose(a, d, g);
   PanelView view;
   // Only the contacts' two regions in their (pale) colours: σ at a glance.
   const auto& kernel = a.grasps.snr.node_kernel;
@@ -591,36 +641,21 @@ Panel graspPanel(const Analysis& a, const ObjectDisplay& d, int rank) {
   render::Mesh object = coloredObject(d, colors);
   object.opacity = 0.6f;
   view.scene.meshes.push_back(std::move(object));
-  const double contact_radius = 0.035 * d.frame.radius;
-  addGraspGlyphs(view.scene, pose, contact_radius, contactColor(), true);
-  const auto& order = a.grasps.safety.complete_order;
-  const int max_order = std::max(order[static_cast<size_t>(g.p)], order[static_cast<size_t>(g.q)]);
-  addSafetyRings(view.scene, a, g.p, 1.5, false, max_order);
-  addSafetyRings(view.scene, a, g.q, 1.5, false, max_order);
+  const GraspLayer grasp = graspGlyphs(view.scene, a, d, rank, true);
   const render::BoundingSphere bounds = render::boundingSphere(view.scene);
   view.camera = render::Camera(bounds.center, std::max(bounds.radius, d.frame.radius));
-  view.camera.lookAlong(pose.view_direction, pose.image_up);
+  view.camera.lookAlong(grasp.view_direction, grasp.image_up);
   // Fit the object, the hand and the normals' tips.
-  std::vector<Vec3> extra;
-  for (const render::ParallelGripper& hand : view.scene.grippers)
-    for (const render::OrientedBox& box : render::gripperBoxes(hand))
-      for (int corner = 0; corner < 8; ++corner) {
-        const Vec3 signs((corner & 1) ? 1 : -1, (corner & 2) ? 1 : -1, (corner & 4) ? 1 : -1);
-        extra.push_back(box.center + box.axes * signs.cwiseProduct(box.halfExtents));
-      }
-  for (const render::Arrow& arrow : view.scene.arrows)
-    extra.push_back(arrow.origin + arrow.length * arrow.direction.normalized());
-  view.fit_points.resize(d.fit_points.rows() + static_cast<Eigen::Index>(extra.size()), 3);
+  view.fit_points.resize(d.fit_points.rows() + grasp.fit_points.rows(), 3);
   view.fit_points.topRows(d.fit_points.rows()) = d.fit_points;
-  for (size_t i = 0; i < extra.size(); ++i)
-    view.fit_points.row(d.fit_points.rows() + static_cast<Eigen::Index>(i)) = extra[i].transpose();
-  view.markers.push_back({pose.p, contactColor()});
-  view.markers.push_back({pose.q, contactColor()});
-  const Vec3 along = (pose.q - pose.p).normalized();
+  view.fit_points.bottomRows(grasp.fit_points.rows()) = grasp.fit_points;
+  view.markers.push_back({grasp.p_unit, contactColor()});
+  view.markers.push_back({grasp.q_unit, contactColor()});
+  const Vec3 along = (grasp.q_unit - grasp.p_unit).normalized();
   // Inside the object's outline, beside the contacts: clear of the fingers and the markers.
   const double offset = 0.1 * d.frame.radius;
-  view.labels.push_back({pose.p + offset * along + 0.6 * offset * pose.approach, "P"});
-  view.labels.push_back({pose.q - offset * along + 0.6 * offset * pose.approach, "Q"});
+  view.labels.push_back({grasp.p_unit + offset * along + 0.6 * offset * grasp.approach, "P"});
+  view.labels.push_back({grasp.q_unit - offset * along + 0.6 * offset * grasp.approach, "Q"});
   view.caption = "seen perpendicular to PQ";
 
   Panel panel;
@@ -632,7 +667,8 @@ Panel graspPanel(const Analysis& a, const ObjectDisplay& d, int rank) {
       std::to_string(a.grasps.safety.complete_order[static_cast<size_t>(g.p)]) + "   Q: node " +
       std::to_string(g.q) + " in " + kernelName(kq) + ", j_max " +
       std::to_string(a.grasps.safety.complete_order[static_cast<size_t>(g.q)]) + "   |PQ| = " +
-      general(a.normalization.lengthToInput((pose.q - pose.p).norm()), 4) + " input units");
+      general(a.normalization.lengthToInput((grasp.q_unit - grasp.p_unit).norm()), 4) +
+      " input units");
   panel.legend = {{contactColor(), "contacts P, Q"},
                   {lighten(kernelColor(kp), 0.35f), "P's region " + kernelName(kp)},
                   {lighten(kernelColor(kq), 0.35f), "Q's region " + kernelName(kq)},
@@ -835,6 +871,101 @@ std::vector<int> carryLabelsToFaces(const ObjectDisplay& d, const std::vector<in
   for (size_t f = 0; f < d.face_node.size(); ++f)
     if (d.face_node[f] >= 0) out[f] = node_labels[static_cast<size_t>(d.face_node[f])];
   return out;
+}
+
+// ---- Layers.
+
+render::Colors kernelRegionColors(const Analysis& a, const ObjectDisplay& d) {
+  return regionFaceColors(a, d, 0.0f);
+}
+
+std::vector<SurfaceLabel> kernelRegionLabels(const Analysis& a) {
+  std::vector<SurfaceLabel> labels;
+  for (const DirectionKernel& k : a.grasps.snr.kernels) {
+    if (k.id >= kNamedKernels) break;
+    const int node = regionLabelNode(a, k.id);
+    if (node < 0) continue;
+    labels.push_back(
+        {{nodePosition(a, node), kernelName(k.id), Rgb(0.1f, 0.1f, 0.1f)}, nodeNormal(a, node)});
+  }
+  return labels;
+}
+
+std::optional<ScalarColoring> coneCurvatureColoring(const Analysis& a, const ObjectDisplay& d,
+                                                    int order) {
+  const Eigen::MatrixXd& cc = a.model.cone_curvature;
+  if (order < 1 || order > cc.cols()) return std::nullopt;
+  ScalarColoring out;
+  const Eigen::VectorXd values = cc.col(order - 1);
+  // Colours span +-(98th percentile of |CC|): one spike must not wash out the rest.
+  std::vector<double> magnitudes(static_cast<size_t>(values.size()));
+  for (Eigen::Index i = 0; i < values.size(); ++i)
+    magnitudes[static_cast<size_t>(i)] = std::abs(values[i]);
+  double limit = 1e-6;
+  if (!magnitudes.empty()) {
+    const auto at =
+        magnitudes.begin() + static_cast<std::ptrdiff_t>(0.98 * (magnitudes.size() - 1));
+    std::nth_element(magnitudes.begin(), at, magnitudes.end());
+    limit = std::max(limit, *at);
+  }
+  const render::ScalarRange range{-limit, limit};
+  out.vertex_colors =
+      render::mapScalars(render::Colormap::kDiverging, carryToVertices(d, values), range);
+  render::ColorBarOptions bar;
+  bar.colormap = render::Colormap::kDiverging;
+  bar.range = range;
+  bar.label = "CC" + subscript(order) + " (rad)";
+  out.color_bar = bar;
+  std::vector<double> sorted(values.data(), values.data() + values.size());
+  std::sort(sorted.begin(), sorted.end());
+  if (!sorted.empty())
+    out.summary = "over TR's nodes: min " + fixed(sorted.front(), 3) + ", median " +
+                  fixed(sorted[sorted.size() / 2], 3) + ", max " + fixed(sorted.back(), 3) +
+                  "; convex > 0 red, concave < 0 blue";
+  return out;
+}
+
+ScalarColoring fitDistanceColoring(const Analysis& a, const ObjectDisplay& d) {
+  const MwsModel& model = a.model;
+  const int n = model.nodeCount();
+  Eigen::VectorXd distance(n);
+  for (int i = 0; i < n; ++i) distance[i] = model.fit.node_distance[static_cast<size_t>(i)];
+  ScalarColoring out;
+  const render::ScalarRange range{0.0, std::max(model.fit.quality.max_distance, 0.01)};
+  out.vertex_colors =
+      render::mapScalars(render::Colormap::kViridis, carryToVertices(d, distance), range);
+  out.color_bar.colormap = render::Colormap::kViridis;
+  out.color_bar.range = range;
+  out.color_bar.label = "fit distance (unit)";
+  out.summary = "fit distance node to S: mean " + general(model.fit.quality.mean_distance) +
+                ", max " + general(model.fit.quality.max_distance) + " unit = " +
+                general(a.normalization.lengthToInput(model.fit.quality.max_distance)) +
+                " input units";
+  return out;
+}
+
+GraspLayer addGraspLayer(render::Scene& scene, const Analysis& a, const ObjectDisplay& d, int rank,
+                         bool safety_rings) {
+  const auto& top = a.grasps.search.top;
+  if (rank < 1 || rank > static_cast<int>(top.size()))
+    throw std::out_of_range("grasp rank " + std::to_string(rank) + " of " +
+                            std::to_string(top.size()));
+  return graspGlyphs(scene, a, d, rank, safety_rings);
+}
+
+std::optional<render::ColorBarOptions> addSafetyLayer(render::Scene& scene, const Analysis& a,
+                                                      double line_px) {
+  const auto& top = a.grasps.search.top;
+  if (top.empty()) return std::nullopt;
+  const Grasp& g = top.front();
+  const auto& complete_order = a.grasps.safety.complete_order;
+  const int jmax_all =
+      std::max(complete_order[static_cast<size_t>(g.p)], complete_order[static_cast<size_t>(g.q)]);
+  for (int node : {g.p, g.q}) {
+    addSafetyRings(scene, a, node, line_px, true, jmax_all);
+    scene.spheres.push_back({nodePosition(a, node), 0.3 * spacing(a), contactColor()});
+  }
+  return safetyOrderBar(jmax_all);
 }
 
 Panel inputPanel(const Analysis& a, const ObjectDisplay& d) {
@@ -1066,12 +1197,8 @@ Panel kernelRegionsPanel(const Analysis& a, const ObjectDisplay& d) {
     view.camera = opposite ? oppositeCamera(d) : objectCamera(d);
     view.fit_points = d.fit_points;
     const Vec3 to_eye = -view.camera.direction();
-    for (const DirectionKernel& k : kernels) {
-      if (k.id >= kNamedKernels) break;
-      const int node = regionLabelNode(a, k.id);
-      if (node < 0 || nodeNormal(a, node).dot(to_eye) < 0.3) continue;
-      view.labels.push_back({nodePosition(a, node), kernelName(k.id), Rgb(0.1f, 0.1f, 0.1f)});
-    }
+    for (const SurfaceLabel& label : kernelRegionLabels(a))
+      if (label.normal.dot(to_eye) >= 0.3) view.labels.push_back(label.label);
     view.caption = opposite ? "far side" : "front";
     panel.views.push_back(std::move(view));
   }
@@ -1103,38 +1230,16 @@ Panel coneCurvaturePanel(const Analysis& a, const ObjectDisplay& d, int order) {
                           std::to_string(cc.cols()) + ")");
     return panel;
   }
-  const Eigen::VectorXd values = cc.col(order - 1);
-  // Colours span +-(98th percentile of |CC|): one spike must not wash out the rest.
-  std::vector<double> magnitudes(static_cast<size_t>(values.size()));
-  for (Eigen::Index i = 0; i < values.size(); ++i)
-    magnitudes[static_cast<size_t>(i)] = std::abs(values[i]);
-  double limit = 1e-6;
-  if (!magnitudes.empty()) {
-    const auto at =
-        magnitudes.begin() + static_cast<std::ptrdiff_t>(0.98 * (magnitudes.size() - 1));
-    std::nth_element(magnitudes.begin(), at, magnitudes.end());
-    limit = std::max(limit, *at);
-  }
-  const render::ScalarRange range{-limit, limit};
+  const ScalarColoring coloring = *coneCurvatureColoring(a, d, order);
   PanelView view;
   render::Mesh mesh = d.mesh;
-  mesh.vertexColors =
-      render::mapScalars(render::Colormap::kDiverging, carryToVertices(d, values), range);
+  mesh.vertexColors = coloring.vertex_colors;
   view.scene.meshes.push_back(std::move(mesh));
   view.camera = objectCamera(d);
   view.fit_points = d.fit_points;
   panel.views.push_back(std::move(view));
-  render::ColorBarOptions bar;
-  bar.colormap = render::Colormap::kDiverging;
-  bar.range = range;
-  bar.label = "CC" + subscript(order) + " (rad)";
-  panel.color_bar = bar;
-  std::vector<double> sorted(values.data(), values.data() + values.size());
-  std::sort(sorted.begin(), sorted.end());
-  if (!sorted.empty())
-    panel.notes.push_back("over TR's nodes: min " + fixed(sorted.front(), 3) + ", median " +
-                          fixed(sorted[sorted.size() / 2], 3) + ", max " + fixed(sorted.back(), 3) +
-                          "; convex > 0 red, concave < 0 blue");
+  panel.color_bar = coloring.color_bar;
+  if (!coloring.summary.empty()) panel.notes.push_back(coloring.summary);
   if (d.uncovered_faces > 0) panel.legend.push_back({render::noneColor(), "not reached by TR"});
   return panel;
 }
@@ -1178,14 +1283,7 @@ Panel safetyWavefrontsPanel(const Analysis& a, const ObjectDisplay& d) {
                    ", \u03c1 = " + fixed(rho, 3);
     panel.views.push_back(std::move(view));
   }
-  if (jmax_all >= 2) {  // WF_1 ... WF_jmax-1 in viridis; WF_jmax is black
-    render::ColorBarOptions bar;
-    bar.colormap = render::Colormap::kViridis;
-    bar.range = {1.0, static_cast<double>(jmax_all)};
-    bar.label = "order j";
-    bar.targetTicks = std::min(jmax_all, 6);
-    panel.color_bar = bar;
-  }
+  panel.color_bar = safetyOrderBar(jmax_all);
   panel.legend = {{Rgb(0, 0, 0), "WF_jmax: last complete"},
                   {Rgb(0.55f, 0.55f, 0.55f), "first incomplete"},
                   {Rgb(0.12f, 0.12f, 0.12f), "its nodes of another label"},

@@ -105,6 +105,30 @@ struct ObjectDisplay {
   ViewAxes axes;                 ///< the named views' axes
 };
 
+/// A grasp's glyphs as added to a scene, and how they are best seen.
+struct GraspLayer {
+  Eigen::Vector3d p_unit = Eigen::Vector3d::Zero();     ///< contact P, unit frame
+  Eigen::Vector3d q_unit = Eigen::Vector3d::Zero();     ///< contact Q, unit frame
+  Eigen::Vector3d approach = Eigen::Vector3d::UnitZ();  ///< unit: the way the hand moves in
+  /// Unit: from the eye towards the object, perpendicular to PQ (both contacts apart).
+  Eigen::Vector3d view_direction = Eigen::Vector3d::UnitY();
+  Eigen::Vector3d image_up = Eigen::Vector3d::UnitZ();  ///< unit: the top of that view
+  render::Points fit_points;  ///< the hand's box corners and the normals' tips, unit frame
+};
+
+/// A label pinned to the object's surface, worth showing only where that surface faces the eye.
+struct SurfaceLabel {
+  SceneLabel label;                                   ///< anchor on the surface, text, colour
+  Eigen::Vector3d normal = Eigen::Vector3d::UnitZ();  ///< outward normal at the anchor, unit frame
+};
+
+/// A scalar carried onto the object as per-vertex colours, and the colour bar that reads them.
+struct ScalarColoring {
+  render::Colors vertex_colors;       ///< one row per display vertex; "none" colour where uncovered
+  render::ColorBarOptions color_bar;  ///< colour map, range, label
+  std::string summary;                ///< one line: min, median, max over TR's nodes; may be empty
+};
+
 /// Builds the display of `analysis`'s object. `axes` are copied into it.
 ObjectDisplay prepareObjectDisplay(const Analysis& analysis, const ViewAxes& axes);
 
@@ -140,6 +164,32 @@ Panel bestGraspPanel(const Analysis& analysis, const ObjectDisplay& display);
 Panel kernelPairsPanel(const Analysis& analysis, const ObjectDisplay& display);
 /// 12-ranking: a table of the top 10 grasps with their features.
 Panel rankingPanel(const Analysis& analysis);
+
+// ---- Layers: the panels' pieces, for figures that compose their own views (turntables).
+
+/// Per display triangle: its kernel's colour, grey in no kernel, pale where TR does not reach
+/// (as 05-kernel-regions colours the object).
+render::Colors kernelRegionColors(const Analysis& analysis, const ObjectDisplay& display);
+/// The names of the first twelve kernels, each at a node near the middle of its region.
+std::vector<SurfaceLabel> kernelRegionLabels(const Analysis& analysis);
+/// CC_order carried onto the object in diverging colours over +-(98th percentile of |CC|), as
+/// 06/07/08-cone-curvature-J show it; nullopt if that order was not computed.
+std::optional<ScalarColoring> coneCurvatureColoring(const Analysis& analysis,
+                                                    const ObjectDisplay& display, int order);
+/// The fit distance (node to S, unit frame) carried onto the object, viridis from 0 to the
+/// largest (at least 0.01), as 02-model colours TR.
+ScalarColoring fitDistanceColoring(const Analysis& analysis, const ObjectDisplay& display);
+/// Adds the glyphs of the grasp of rank `rank` (1-based) to `scene`: contact spheres, normals,
+/// line PQ, the hand opened slightly and, with `safety_rings`, thin safety rings, as 10-best-grasp
+/// draws them. Throws std::out_of_range if there is no such grasp.
+GraspLayer addGraspLayer(render::Scene& scene, const Analysis& analysis,
+                         const ObjectDisplay& display, int rank, bool safety_rings);
+/// Adds the best grasp's safety wave-fronts to `scene` as 09-safety-wavefronts draws them
+/// around each contact (WF_1 ... WF_jmax, the first incomplete front and its nodes of another
+/// label, the contact as a sphere), lines `line_px` wide. Returns the colour bar of the orders
+/// (nullopt when j_max < 2); adds nothing without a grasp.
+std::optional<render::ColorBarOptions> addSafetyLayer(render::Scene& scene,
+                                                      const Analysis& analysis, double line_px);
 
 /// The builders of the twelve panels, in order; each refers to `analysis` and `display`, which
 /// must outlive it. Building one at a time keeps one scene alive at a time.
