@@ -12,6 +12,7 @@
 #include "app/output_files.h"
 #include "app/run_command.h"
 #include "app/sheet_command.h"
+#include "app/turntable_command.h"
 #include "core/errors.h"
 
 namespace dk {
@@ -25,6 +26,7 @@ int runCli(int argc, char** argv) {
   addAnalyzeCommand(app, run);
   addSheetCommand(app, run);
   addRunCommand(app, run);
+  addTurntableCommand(app, run);
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {

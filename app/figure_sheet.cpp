@@ -111,6 +111,10 @@ FigureRenderer::~FigureRenderer() = default;  // members die in reverse: rendere
 
 render::TextRenderer& FigureRenderer::text() { return *text_; }
 
+const render::RenderTimings& FigureRenderer::lastRenderTimings() const {
+  return renderer_->lastTimings();
+}
+
 std::string FigureRenderer::description() const { return context_->description(); }
 
 cv::Mat FigureRenderer::renderView(const PanelView& view, int w, int h, double text_px) {

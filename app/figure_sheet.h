@@ -47,6 +47,8 @@ class FigureRenderer {
   cv::Mat renderPanel(const Panel& panel, int size);
   /// The text renderer, for composing sheets.
   render::TextRenderer& text();
+  /// The phases of the last scene drawn (renderView, renderPanel's last view).
+  const render::RenderTimings& lastRenderTimings() const;
   /// The GL context's one-line description.
   std::string description() const;
 
