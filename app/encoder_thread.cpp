@@ -1,5 +1,7 @@
 #include "app/encoder_thread.h"
 
+#include <pthread.h>
+
 #include <chrono>
 #include <utility>
 
@@ -38,9 +40,10 @@ void FrameQueue::abort() {
   space_.notify_all();
 }
 
-EncoderThread::EncoderThread(std::function<void(const cv::Mat&)> add, std::function<void()> finish,
-                             size_t capacity)
-    : add_(std::move(add)),
+EncoderThread::EncoderThread(std::string name, std::function<void(const cv::Mat&)> add,
+                             std::function<void()> finish, size_t capacity)
+    : name_(std::move(name)),
+      add_(std::move(add)),
       finish_(std::move(finish)),
       queue_(capacity),
       thread_([this] { run(); }) {}
@@ -52,6 +55,7 @@ void EncoderThread::run() {
   const auto ms = [](Clock::time_point start) {
     return std::chrono::duration<double, std::milli>(Clock::now() - start).count();
   };
+  pthread_setname_np(pthread_self(), name_.substr(0, 15).c_str());
   try {
     while (std::optional<cv::Mat> frame = queue_.pop()) {
       const auto start = Clock::now();

@@ -10,6 +10,7 @@
 #include <mutex>
 #include <opencv2/core/mat.hpp>
 #include <optional>
+#include <string>
 #include <thread>
 
 namespace dk {
@@ -40,10 +41,11 @@ class FrameQueue {
 /// exception either throws stops it and is rethrown by join(); its busy time is measured.
 class EncoderThread {
  public:
-  /// Starts the thread. Frames pushed are shared, not copied: the producer must not write to
-  /// them afterwards.
-  EncoderThread(std::function<void(const cv::Mat&)> add, std::function<void()> finish,
-                size_t capacity = 6);
+  /// Starts the thread, named `name` (at most 15 characters; threads it starts inherit the
+  /// name, so a profile attributes an encoder's own workers to it). Frames pushed are shared,
+  /// not copied: the producer must not write to them afterwards.
+  EncoderThread(std::string name, std::function<void(const cv::Mat&)> add,
+                std::function<void()> finish, size_t capacity = 6);
   EncoderThread(const EncoderThread&) = delete;
   EncoderThread& operator=(const EncoderThread&) = delete;
   /// stop()s: the thread never outlives what `add` and `finish` refer to.
@@ -60,6 +62,7 @@ class EncoderThread {
  private:
   void run();
 
+  std::string name_;
   std::function<void(const cv::Mat&)> add_;
   std::function<void()> finish_;
   FrameQueue queue_;

@@ -212,29 +212,29 @@ TurntableTimings writeTurntable(const Analysis& analysis, const TurntableOptions
       dir / (".turntable.tmp-" + std::to_string(::getpid()) + ".mp4");
   std::vector<unsigned char> webp_bytes;
   try {
+    // An encoder's failure names the file it was writing, by its final name.
+    const std::string tmp_prefix = mp4_tmp.string() + ": ";
+    const auto naming = [&](const std::filesystem::path& path, auto&& step) {
+      try {
+        step();
+      } catch (const std::runtime_error& e) {
+        std::string problem = e.what();
+        if (problem.rfind(tmp_prefix, 0) == 0) problem.erase(0, tmp_prefix.size());
+        throw OutputError(path.string() + ": " + problem);
+      }
+    };
     std::optional<render::H264Writer> h264;
-    try {
-      h264.emplace(mp4_tmp, o.size, o.size, o.fps);
-    } catch (const std::runtime_error& e) {
-      throw OutputError(mp4.string() + ": " + e.what());
-    }
+    naming(mp4, [&] { h264.emplace(mp4_tmp, o.size, o.size, o.fps); });
     render::WebpOptions webp_options;
     webp_options.quality = static_cast<float>(o.webp_quality);
     render::AnimatedWebpEncoder webp_encoder(o.size, o.size, webp_options);
 
-    // An encoder's failure names the file it was writing.
-    const auto naming = [](const std::filesystem::path& path, auto&& step) {
-      try {
-        step();
-      } catch (const std::runtime_error& e) {
-        throw OutputError(path.string() + ": " + e.what());
-      }
-    };
     int webp_frame = 0;
     EncoderThread h264_thread(
-        [&](const cv::Mat& frame) { naming(mp4, [&] { h264->write(frame); }); },
+        "dkgrasp-h264", [&](const cv::Mat& frame) { naming(mp4, [&] { h264->write(frame); }); },
         [&] { naming(mp4, [&] { h264->finish(); }); });
     EncoderThread webp_thread(
+        "dkgrasp-webp",
         [&](const cv::Mat& frame) {
           naming(webp, [&] { webp_encoder.add(frame, frameDurationMs(webp_frame++, o.fps)); });
         },

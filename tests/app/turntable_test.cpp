@@ -8,6 +8,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <iterator>
@@ -424,6 +425,23 @@ TEST(TurntableCommand, BadInputAndUsageExitWithTheirCodesAndWriteNothing) {
     EXPECT_EQ(r.out, "");
     EXPECT_FALSE(fs::exists(out)) << "written for " << r.err;
   }
+}
+
+TEST(TurntableCommand, WithoutAnH264EncoderExitsFiveAndLeavesNothing) {
+  // OpenCV's own switch that disables its FFmpeg backend: VideoWriter then cannot make avc1.
+  const fs::path root = freshDir("command_no_ffmpeg");
+  const fs::path out = root / "out";
+  ::setenv("OPENCV_VIDEOIO_PRIORITY_FFMPEG", "0", 1);
+  const CommandRun r = dkgrasp({"turntable", data("box_25mm.stl"), "-o", out.string(), "--frames",
+                                "4", "--size", "128", "--level", "2"},
+                               root);
+  ::unsetenv("OPENCV_VIDEOIO_PRIORITY_FFMPEG");
+  EXPECT_EQ(r.code, kExitOutput) << r.err;
+  EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
+  EXPECT_NE(r.err.find((out / "turntable.mp4").string() + ": "), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("H.264"), std::string::npos) << r.err;
+  EXPECT_EQ(r.out, "");
+  EXPECT_FALSE(fs::exists(out)) << "the folder made for the run stays behind";
 }
 
 TEST(TurntableCommand, AnUnwritableFolderExitsFiveAndLeavesNothing) {
