@@ -42,10 +42,10 @@ struct TurntableTimings {
 
 /// Renders the orbit of `analysis`'s object with `renderer` (its GL context reused) and writes
 /// DIR/turntable.mp4 and DIR/turntable.webp, each under a temporary name renamed when
-/// complete; on any failure neither file is left (nor a temporary). Creates DIR. Throws
-/// UsageError for bad options (validate) or a layer the analysis lacks (cc:J beyond the
-/// computed orders), OutputError naming a file that cannot be written or an H.264 encoder
-/// that is missing, std::runtime_error when rendering fails.
+/// complete (the WebP first, the MP4 last); a failure leaves no partial file, no temporary,
+/// and not DIR if this call created it. Throws UsageError for bad options (validate) or a layer the
+/// analysis lacks (cc:J beyond the computed orders), OutputError naming a file that cannot be
+/// written or an H.264 encoder that is missing, std::runtime_error when rendering fails.
 TurntableTimings writeTurntable(const Analysis& analysis, const TurntableOptions& options,
                                 FigureRenderer& renderer, const std::filesystem::path& dir);
 
