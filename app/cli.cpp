@@ -13,6 +13,7 @@
 #include "app/run_command.h"
 #include "app/score_command.h"
 #include "app/sheet_command.h"
+#include "app/turntable_command.h"
 #include "core/errors.h"
 
 namespace dk {
@@ -27,6 +28,7 @@ int runCli(int argc, char** argv) {
   addSheetCommand(app, run);
   addRunCommand(app, run);
   addScoreCommand(app, run);
+  addTurntableCommand(app, run);
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {
