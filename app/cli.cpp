@@ -9,6 +9,7 @@
 #include <string_view>
 
 #include "app/analyze_command.h"
+#include "app/eval_command.h"
 #include "app/output_files.h"
 #include "app/run_command.h"
 #include "app/sheet_command.h"
@@ -25,6 +26,7 @@ int runCli(int argc, char** argv) {
   addAnalyzeCommand(app, run);
   addSheetCommand(app, run);
   addRunCommand(app, run);
+  addEvalCommand(app, run);
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {

@@ -1,0 +1,34 @@
+// The evaluation dataset: a JSON manifest listing meshes and their ground-truth contact pairs
+// (docs/eval.md). DATASET is the manifest itself or a folder holding `dataset.json`:
+//   {"objects": [{"mesh": "../bunny.obj", "pairs": "bunny.csv", "name": "bunny"}, ...]}
+// Paths are relative to the manifest's folder; pairs are in the mesh's input coordinates.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "app/contact_pair_file.h"
+
+namespace dk {
+
+/// One object of the dataset, with its pairs already read.
+struct EvalObject {
+  std::string name;        ///< "name", or the mesh file's stem
+  std::string mesh_path;   ///< resolved against the manifest's folder
+  std::string pairs_path;  ///< resolved likewise
+  ContactPairFile truth;   ///< the ground-truth pairs, input frame
+};
+
+/// A whole dataset.
+struct EvalDataset {
+  std::string manifest_path;        ///< the manifest file read
+  std::vector<EvalObject> objects;  ///< in manifest order
+};
+
+/// Reads the manifest and every pair file (meshes are only checked to exist), so that a bad
+/// dataset fails before any work. Throws InputError naming the file for a missing or
+/// unreadable manifest, invalid JSON, a missing or mistyped field, no objects, a mesh that does
+/// not exist, or a bad pair file.
+EvalDataset readEvalDataset(const std::string& dataset);
+
+}  // namespace dk
