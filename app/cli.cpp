@@ -10,6 +10,7 @@
 
 #include "app/analyze_command.h"
 #include "app/eval_command.h"
+#include "app/ground_truth_command.h"
 #include "app/output_files.h"
 #include "app/run_command.h"
 #include "app/sheet_command.h"
@@ -27,6 +28,7 @@ int runCli(int argc, char** argv) {
   addSheetCommand(app, run);
   addRunCommand(app, run);
   addEvalCommand(app, run);
+  addGroundTruthCommand(app, run);
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {

@@ -1,5 +1,6 @@
 #include "app/pr_curve_plot.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <string>
@@ -82,9 +83,26 @@ render::LinePlot drawPrCurves(const EvalResult& r, const EvalOptions& o, render:
              std::to_string(o.topK()) + " pairs each)";
   po.xLabel = "recall";
   po.yLabel = "precision";
-  po.xRange = {-0.03, 1.03};
-  po.yRange = {-0.03, 1.03};
-  po.legend = render::LegendCorner::kBottomLeft;
+  // Both axes start at 0 and end a little past the largest value shown (at least 0.1, at most
+  // 1): poor figures are still readable, and the ticks say where they are.
+  double max_x = 0.0, max_y = 0.0;
+  for (const render::PlotSeries& s : series)
+    for (const Eigen::Vector2d& p : s.points)
+      if (std::isfinite(p.x())) {
+        max_x = std::max(max_x, p.x());
+        max_y = std::max(max_y, p.y());
+      }
+  for (const render::PlotHighlight& h : highlights)
+    if (std::isfinite(h.point.x())) {
+      max_x = std::max(max_x, h.point.x());
+      max_y = std::max(max_y, h.point.y());
+    }
+  auto axis = [](double top) {
+    const double end = std::clamp(1.15 * top, 0.1, 1.0);
+    return render::ScalarRange{-0.03 * end, 1.03 * end};
+  };
+  po.xRange = axis(max_x);
+  po.yRange = axis(max_y);
   return render::drawLinePlot(series, highlights, po, text);
 }
 

@@ -266,12 +266,41 @@ LinePlot drawLinePlot(const std::vector<PlotSeries>& series,
     const cv::Size box(gap + sample + gap + widest + gap,
                        gap + rowHeight * static_cast<int>(entries.size()) + gap / 2);
     const int inset = gap;
-    const bool rightSide =
-        o.legend == LegendCorner::kTopRight || o.legend == LegendCorner::kBottomRight;
-    const bool topSide = o.legend == LegendCorner::kTopLeft || o.legend == LegendCorner::kTopRight;
-    const cv::Point corner(rightSide ? area.x + area.width - inset - box.width : area.x + inset,
-                           topSide ? area.y + inset : area.y + area.height - inset - box.height);
-    const cv::Rect legendRect(corner, box);
+    auto boxAt = [&](LegendCorner c) {
+      const bool atRight = c == LegendCorner::kTopRight || c == LegendCorner::kBottomRight;
+      const bool atTop = c == LegendCorner::kTopLeft || c == LegendCorner::kTopRight;
+      return cv::Rect(atRight ? area.x + area.width - inset - box.width : area.x + inset,
+                      atTop ? area.y + inset : area.y + area.height - inset - box.height, box.width,
+                      box.height);
+    };
+    LegendCorner where = o.legend;
+    if (where == LegendCorner::kAuto) {
+      // What the box would hide: markers and rings (whole discs), and points along every line.
+      std::vector<cv::Rect> covered = taken;
+      for (const PlotSeries& s : series)
+        for (size_t i = 1; i < s.points.size(); ++i)
+          if (finite(s.points[i - 1]) && finite(s.points[i]))
+            for (int t = 0; t <= 16; ++t) {
+              const cv::Point2d p =
+                  plot.axes.toPixel(s.points[i - 1] + (s.points[i] - s.points[i - 1]) * (t / 16.0));
+              covered.emplace_back(static_cast<int>(p.x) - lineWidth,
+                                   static_cast<int>(p.y) - lineWidth, 2 * lineWidth + 1,
+                                   2 * lineWidth + 1);
+            }
+      int fewest = -1;
+      for (LegendCorner c : {LegendCorner::kTopRight, LegendCorner::kTopLeft,
+                             LegendCorner::kBottomRight, LegendCorner::kBottomLeft}) {
+        const cv::Rect r = boxAt(c);
+        int hidden = 0;
+        for (const cv::Rect& spot : covered) hidden += !(r & spot).empty();
+        if (fewest < 0 || hidden < fewest) {
+          fewest = hidden;
+          where = c;
+        }
+      }
+    }
+    const cv::Rect legendRect = boxAt(where);
+    const cv::Point corner = legendRect.tl();
     cv::rectangle(image, legendRect, toScalar(o.background), cv::FILLED);
     cv::rectangle(image, legendRect, toScalar(gridRgb * 0.5f + o.ink * 0.5f), 1);
     taken.push_back(legendRect);

@@ -34,7 +34,13 @@ struct PlotHighlight {
 };
 
 /// Where the legend box goes inside the plotting area.
-enum class LegendCorner { kTopLeft, kTopRight, kBottomLeft, kBottomRight };
+enum class LegendCorner {
+  kAuto,  ///< the corner covering the least data (ties: top right, top left, bottom right, ...)
+  kTopLeft,
+  kTopRight,
+  kBottomLeft,
+  kBottomRight,
+};
 
 /// What the plot looks like.
 struct LinePlotOptions {
@@ -48,9 +54,9 @@ struct LinePlotOptions {
   bool grid = true;              ///< light grid lines at the ticks
   double textSizePx = 0.0;       ///< 0 scales with the image: 2.2% of its shorter side, >= 11 px
   double lineWidthPx = 0.0;      ///< 0 scales with the text size
-  LegendCorner legend = LegendCorner::kBottomLeft;  ///< legend placement
-  Rgb background{1.0f, 1.0f, 1.0f};                 ///< RGB in [0, 1]
-  Rgb ink{0.1f, 0.1f, 0.1f};                        ///< axes, ticks and text
+  LegendCorner legend = LegendCorner::kAuto;  ///< legend placement
+  Rgb background{1.0f, 1.0f, 1.0f};           ///< RGB in [0, 1]
+  Rgb ink{0.1f, 0.1f, 0.1f};                  ///< axes, ticks and text
 };
 
 /// The mapping from data coordinates to pixels of a drawn plot.
