@@ -36,7 +36,9 @@ json objectFiguresJson(const EvaluatedObject& e, const ObjectFigures& f) {
   json pairs = json::array();
   for (int i : f.ranked) {
     const NodePair& c = e.sweep.candidates.pairs[i];
-    pairs.push_back({{"nodes", {c.p, c.q}},
+    pairs.push_back({{"p", vec3(e.nodes_input.row(c.p).transpose())},
+                     {"q", vec3(e.nodes_input.row(c.q).transpose())},
+                     {"nodes", {c.p, c.q}},
                      {"label", e.sweep.labels[i] == MatchLabel::kTruePositive    ? "tp"
                                : e.sweep.labels[i] == MatchLabel::kFalsePositive ? "fp"
                                                                                  : "fn"},

@@ -37,9 +37,10 @@ std::string general(double value) {
 }  // namespace
 
 void validate(const EvalOptions& o) {
-  AnalysisOptions a = o.analysis;
-  if (a.mesh_path.empty()) a.mesh_path = "-";  // set per object later
-  validate(a);
+  // validate(AnalysisOptions) without its mesh, which each object sets later.
+  if (o.analysis.load.max_triangles < 1) throw UsageError("--max-triangles must be positive");
+  validate(o.analysis.model);
+  validate(o.analysis.grasp);
   if (!(o.topK() >= 1 && o.topK() <= 1000)) throw UsageError("--top must be in [1, 1000]");
   if (!(o.match.wave_front_order >= 0 && o.match.wave_front_order <= 10))
     throw UsageError("--match-order must be in [0, 10]");
@@ -62,6 +63,9 @@ EvaluatedObject evaluateObject(const EvalObject& object, const EvalOptions& opti
   e.warnings = a.warnings;
 
   const GraspField& field = a.grasps.field;
+  e.nodes_input.resize(field.positions.rows(), 3);
+  for (int i = 0; i < field.positions.rows(); ++i)
+    e.nodes_input.row(i) = a.normalization.toInput(field.positions.row(i).transpose()).transpose();
   const SurfaceQuery surface(a.mesh_unit);
   std::vector<NodePair> truth_nodes;
   for (size_t t = 0; t < object.truth.pairs.size(); ++t) {

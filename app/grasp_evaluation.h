@@ -46,6 +46,7 @@ struct EvaluatedObject {
   std::string name, mesh_path, pairs_path;
   int nodes = 0;                      ///< TR nodes
   int kernels = 0;                    ///< Direction Kernels found
+  Points nodes_input;                 ///< TR node positions, input frame (n x 3)
   std::vector<TruthOnModel> truth;    ///< the ground truth on TR
   SweepObject sweep;                  ///< candidate pairs and their labels
   std::vector<PairMatch> matches;     ///< one per candidate

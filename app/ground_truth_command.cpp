@@ -48,7 +48,8 @@ int runGroundTruth(const GroundTruthCommandOptions& o) {
   const double seconds =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   std::fprintf(stderr,
-               "%s: %lld sample pairs, %lld in both friction cones, %lld with eps > 0; %.1f s\n",
+               "ground-truth: %s: %lld sample pairs, %lld in both friction cones, %lld with "
+               "eps > 0; %.1f s\n",
                printableLine(o.mesh_path).c_str(), search.pairs_total, search.pairs_in_cones,
                search.pairs_positive, seconds);
   std::cout << out.string() << "\n";

@@ -17,6 +17,10 @@
 #include "app/eval_dataset.h"
 #include "app/grasp_evaluation.h"
 #include "core/errors.h"
+#include "core/mesh_loading.h"
+#include "core/mesh_topology.h"
+#include "core/normalization.h"
+#include "core/pair_epsilon.h"
 
 namespace dk::test {
 // Defined in cli_errors_test.cpp (tests/app has no shared header).
@@ -239,6 +243,34 @@ TEST(EvalDataset, JsonPairFilesAndRelativePaths) {
   ASSERT_EQ(d.objects[0].truth.pairs.size(), 1u);
   EXPECT_EQ(d.objects[0].truth.pairs[0].q_input, Eigen::Vector3d(26.7525, 17.3363, 12.5));
   fs::remove_all(dir);
+}
+
+// The shipped ground truth reads as a dataset, lies on each mesh's surface, and carries the ε
+// that the Ferrari–Canny code gives its pairs (samples/ground_truth/README.md).
+TEST(EvalDataset, SampleGroundTruthIsOnTheSurfacesWithItsEpsilon) {
+  const EvalDataset d = readEvalDataset(std::string(DKGRASP_SAMPLES) + "/ground_truth");
+  ASSERT_EQ(d.objects.size(), 4u);
+  for (const EvalObject& o : d.objects) {
+    SCOPED_TRACE(o.name);
+    LoadedMesh loaded = loadMesh(o.mesh_path, {});
+    repairOrientation(loaded.mesh);
+    const Normalization n =
+        computeNormalization(loaded.mesh, analyzeTopology(loaded.mesh).watertight);
+    const TriangleMesh unit = normalized(loaded.mesh, n);
+    const SurfaceQuery surface(unit);
+    const WrenchFrame frame = wrenchFrame(unit, Eigen::Vector3d::Zero());
+    ASSERT_EQ(o.truth.pairs.size(), 5u);
+    ASSERT_EQ(o.truth.extra_columns, std::vector<std::string>{"epsilon"});
+    for (size_t k = 0; k < o.truth.pairs.size(); ++k) {
+      const Eigen::Vector3d p = n.toUnit(o.truth.pairs[k].p_input);
+      const Eigen::Vector3d q = n.toUnit(o.truth.pairs[k].q_input);
+      EXPECT_LT(surface.closestPoint(p).distance, 1e-9);
+      EXPECT_LT(surface.closestPoint(q).distance, 1e-9);
+      const double eps = pairEpsilon(surface, frame, p, q, EpsilonOptions{});
+      EXPECT_GT(eps, 0.0);
+      EXPECT_NEAR(eps, o.truth.extra[k][0], 1e-9 * o.truth.extra[k][0]) << "pair " << k;
+    }
+  }
 }
 
 // The evaluation ranks candidates exactly as the planner does: at the paper's a, b, c its top K
