@@ -13,6 +13,7 @@
 #include "app/ground_truth_command.h"
 #include "app/output_files.h"
 #include "app/run_command.h"
+#include "app/score_command.h"
 #include "app/sheet_command.h"
 #include "core/errors.h"
 
@@ -27,6 +28,7 @@ int runCli(int argc, char** argv) {
   addAnalyzeCommand(app, run);
   addSheetCommand(app, run);
   addRunCommand(app, run);
+  addScoreCommand(app, run);
   addEvalCommand(app, run);
   addGroundTruthCommand(app, run);
   try {

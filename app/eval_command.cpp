@@ -51,8 +51,8 @@ json objectFiguresJson(const EvaluatedObject& e, const ObjectFigures& f) {
 json objectJson(const EvaluatedObject& e, const ObjectFigures& best, const ObjectFigures& paper) {
   json truth = json::array();
   for (const TruthOnModel& t : e.truth)
-    truth.push_back({{"p", vec3(t.points.p_input)},
-                     {"q", vec3(t.points.q_input)},
+    truth.push_back({{"p", vec3(t.points.p)},
+                     {"q", vec3(t.points.q)},
                      {"nodes", {t.nodes.p, t.nodes.q}},
                      {"kernels", {t.kernels[0], t.kernels[1]}},
                      {"node_distance", {t.node_distance[0], t.node_distance[1]}},

@@ -44,6 +44,11 @@ EvalDataset readEvalDataset(const std::string& dataset) {
         e.contains("name") ? e["name"].get<std::string>() : fs::path(o.mesh_path).stem().string();
     if (!fs::is_regular_file(o.mesh_path, ec)) throw InputError(o.mesh_path, "no such mesh file");
     o.truth = readContactPairs(o.pairs_path);
+    if (o.truth.empty()) throw InputError(o.pairs_path, "no contact pairs");
+    for (const ContactPair& c : o.truth)
+      if (c.p == c.q)
+        throw InputError(o.pairs_path,
+                         "line " + std::to_string(c.line) + ": the two contacts coincide");
     d.objects.push_back(std::move(o));
   }
   return d;

@@ -68,11 +68,11 @@ EvaluatedObject evaluateObject(const EvalObject& object, const EvalOptions& opti
     e.nodes_input.row(i) = a.normalization.toInput(field.positions.row(i).transpose()).transpose();
   const SurfaceQuery surface(a.mesh_unit);
   std::vector<NodePair> truth_nodes;
-  for (size_t t = 0; t < object.truth.pairs.size(); ++t) {
+  for (size_t t = 0; t < object.truth.size(); ++t) {
     TruthOnModel m;
-    m.points = object.truth.pairs[t];
+    m.points = object.truth[t];
     int end = 0;
-    for (const Eigen::Vector3d& p_input : {m.points.p_input, m.points.q_input}) {
+    for (const Eigen::Vector3d& p_input : {m.points.p, m.points.q}) {
       const Eigen::Vector3d p_unit = a.normalization.toUnit(p_input);
       const int node = nearestNode(field.positions, p_unit);
       (end == 0 ? m.nodes.p : m.nodes.q) = node;

@@ -34,7 +34,7 @@ void validate(const EvalOptions& options);
 
 /// One ground-truth pair as it landed on TR.
 struct TruthOnModel {
-  ContactPoints points;                          ///< as given, input frame
+  ContactPair points;                            ///< as given, input frame
   NodePair nodes;                                ///< nearest TR nodes
   std::array<int, 2> kernels{-1, -1};            ///< their DK labels (-1: in none)
   std::array<double, 2> node_distance{0, 0};     ///< point to its node, input units

@@ -6,7 +6,7 @@
 #include <iostream>
 #include <memory>
 
-#include "app/contact_pair_file.h"
+#include "app/analysis_json.h"
 #include "app/output_files.h"
 #include "core/errors.h"
 #include "core/mesh_topology.h"
@@ -18,7 +18,7 @@ int runGroundTruth(const GroundTruthCommandOptions& o) {
   validate(o.search);
   if (o.load.max_triangles < 1) throw UsageError("--max-triangles must be positive");
   const std::filesystem::path out = o.out_path.empty()
-                                        ? defaultOutputDir(o.mesh_path) / "ground_truth.csv"
+                                        ? defaultOutputDir(o.mesh_path) / "ground_truth.json"
                                         : std::filesystem::path(o.out_path);
   const auto start = std::chrono::steady_clock::now();
 
@@ -35,15 +35,33 @@ int runGroundTruth(const GroundTruthCommandOptions& o) {
     throw InputError(o.mesh_path,
                      "no pair of surface samples has epsilon > 0 (open or flat mesh?)");
 
-  ContactPairFile file;
-  file.extra_columns = {"epsilon"};
+  // JSON that `score` and `eval` read (app/contact_pairs_file.h ignores the other keys), with
+  // each pair's ε and how the file was made. No times and no folders: the same mesh and
+  // options give the same bytes wherever they run.
+  nlohmann::json pairs = nlohmann::json::array();
   for (const GroundTruthPair& g : search.pairs) {
-    file.pairs.push_back({normalization.toInput(g.p), normalization.toInput(g.q)});
-    file.extra.push_back({g.epsilon});
+    const Eigen::Vector3d p = normalization.toInput(g.p), q = normalization.toInput(g.q);
+    pairs.push_back(
+        {{"p", {p.x(), p.y(), p.z()}}, {"q", {q.x(), q.y(), q.z()}}, {"epsilon", g.epsilon}});
   }
-  const std::string csv = contactPairsCsv(file);
+  const GroundTruthOptions& s = o.search;
+  const nlohmann::json made = {
+      {"by", "dkgrasp ground-truth (docs/eval.md)"},
+      {"mesh", std::filesystem::path(o.mesh_path).filename().string()},
+      {"method", "epsilon-optimal distinct pairs of an exhaustive search over surface samples"},
+      {"samples", s.samples},
+      {"seed", s.seed},
+      {"pairs", s.pairs},
+      {"separation_unit", s.separation},
+      {"mu", s.epsilon.mu},
+      {"torsion", s.epsilon.torsion},
+      {"cone_edges", s.epsilon.cone_edges},
+      {"sample_pairs", search.pairs_total},
+      {"pairs_in_cones", search.pairs_in_cones},
+      {"pairs_positive", search.pairs_positive}};
+  const std::string text = dumpJson({{"ground_truth", made}, {"pairs", pairs}});
   if (out.has_parent_path()) ensureDirectory(out.parent_path());
-  writeFileAtomically(out, csv);
+  writeFileAtomically(out, text);
 
   const double seconds =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
@@ -61,10 +79,11 @@ void addGroundTruthCommand(CLI::App& app, std::function<int()>& run) {
   CLI::App* command = app.add_subcommand(
       "ground-truth",
       "Ground truth for eval: the epsilon-optimal distinct contact pairs among points sampled on "
-      "the mesh, as CSV px,py,pz,qx,qy,qz,epsilon (input coordinates; docs/eval.md)");
+      "the mesh, as JSON {\"pairs\": [{\"p\", \"q\", \"epsilon\"}]} (input coordinates; "
+      "docs/eval.md)");
   command->add_option("MESH", o->mesh_path, "input mesh (OBJ, STL, PLY, OFF, ...)")->required();
   command->add_option("-o,--out", o->out_path,
-                      "CSV file (default: dkgrasp-out/<mesh name>/ground_truth.csv)");
+                      "JSON file (default: dkgrasp-out/<mesh name>/ground_truth.json)");
   GroundTruthOptions& s = o->search;
   command->add_option("--samples", s.samples, "contact candidates sampled on the surface")
       ->capture_default_str();

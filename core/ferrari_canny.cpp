@@ -79,11 +79,10 @@ std::optional<double> smallestFacetOffset(const Wrenches& wrenches, const char* 
 }  // namespace
 
 void validate(const EpsilonOptions& o) {
-  if (!(o.mu >= 0.0) || !std::isfinite(o.mu)) throw UsageError("epsilon: --mu must be >= 0");
-  if (!(o.torsion >= 0.0) || !std::isfinite(o.torsion))
-    throw UsageError("epsilon: --torsion must be >= 0");
+  if (!(o.mu >= 0.0 && o.mu <= 10.0)) throw UsageError("--epsilon-mu must be in [0, 10]");
+  if (!(o.torsion >= 0.0 && o.torsion <= 10.0)) throw UsageError("--torsion must be in [0, 10]");
   if (o.cone_edges < 3 || o.cone_edges > 64)
-    throw UsageError("epsilon: --cone-edges must be in 3..64");
+    throw UsageError("--cone-edges must be in 3..64");
 }
 
 Eigen::Matrix<double, 3, Eigen::Dynamic> frictionConeEdges(const Eigen::Vector3d& n,
@@ -130,9 +129,9 @@ double hullEpsilon(const Wrenches& wrenches) {
   const Eigen::JacobiSVD<Eigen::Matrix<double, Eigen::Dynamic, 6>> svd(wrenches.transpose());
   if (svd.singularValues()(5) <= kEpsilonZero) return 0.0;
 
-  // Without merging Qhull is three times faster, and it reports the precision errors that
-  // merging would have resolved (nearly coplanar wrenches, as in symmetric grasps): retry
-  // those with Qhull's default merging.
+  // Without facet merging Qhull is three times faster (coplanar wrenches, as in symmetric
+  // grasps, are then triangulated: the facet planes and offsets are the same). Should it
+  // report a precision error, retry with its default merging, which resolves those.
   std::optional<double> epsilon = smallestFacetOffset(wrenches, "qhull Pp Q0");
   if (!epsilon) epsilon = smallestFacetOffset(wrenches, "qhull Pp");
   if (!epsilon) return 0.0;  // a flat hull (all wrenches in an affine subspace)

@@ -37,10 +37,10 @@ const std::string kBox = std::string(DKGRASP_TEST_DATA) + "/box_25mm.stl";
 
 // box_25mm.stl spans (1.7525, 4.8363, 0) to (26.7525, 29.8363, 25): its three face-centre pairs.
 const char* kBoxPairs =
-    "px,py,pz,qx,qy,qz,note\n"
-    "1.7525,17.3363,12.5,26.7525,17.3363,12.5,1\n"
-    "14.2525,4.8363,12.5,14.2525,29.8363,12.5,2\n"
-    "14.2525,17.3363,0,14.2525,17.3363,25,3\n";
+    "px,py,pz,qx,qy,qz\n"
+    "1.7525,17.3363,12.5,26.7525,17.3363,12.5\n"
+    "14.2525,4.8363,12.5,14.2525,29.8363,12.5\n"
+    "14.2525,17.3363,0,14.2525,17.3363,25\n";
 
 void writeText(const fs::path& path, const std::string& text) {
   std::ofstream out(path, std::ios::binary);
@@ -185,7 +185,7 @@ TEST_F(EvalCommand, ObjectWithoutPairsFieldIsRefused) {
 
 TEST_F(EvalCommand, MissingPairFileIsRefused) {
   fs::remove(dir_ / "data" / "box.csv");
-  expectRefused("box.csv: cannot open the pair file");
+  expectRefused("box.csv: cannot open the pairs file");
 }
 
 TEST_F(EvalCommand, MissingMeshIsRefused) {
@@ -202,13 +202,13 @@ TEST_F(EvalCommand, MeshThatIsNotAMeshIsRefusedWithoutOutput) {
 
 TEST_F(EvalCommand, BadPairFilesAreRefusedNamingTheLine) {
   const std::pair<const char*, const char*> cases[] = {
-      {"x,y,z\n1,2,3\n", "line 1: the header must start px,py,pz,qx,qy,qz"},
-      {"px,py,pz,qx,qy,qz\n1,2,3,4,5\n", "line 2: expected 6 values, got 5"},
-      {"px,py,pz,qx,qy,qz\n1,2,3,4,five,6\n", "line 2: 'five' is not a finite number"},
-      {"px,py,pz,qx,qy,qz\n1,2,nan,4,5,6\n", "line 2: 'nan' is not a finite number"},
+      {"x,y,z\n1,2,3\n", "line 1: the header must be px,py,pz,qx,qy,qz"},
+      {"px,py,pz,qx,qy,qz\n1,2,3,4,5\n", "line 2: expected 6 numbers"},
+      {"px,py,pz,qx,qy,qz\n1,2,3,4,five,6\n", "line 2: field 5 is not a number"},
+      {"px,py,pz,qx,qy,qz\n1,2,nan,4,5,6\n", "line 2: field 3 is not finite"},
       {"px,py,pz,qx,qy,qz\n\n1,2,3,1,2,3\n", "line 3: the two contacts coincide"},
       {"px,py,pz,qx,qy,qz\n", "no contact pairs"},
-      {"", "empty: no px,py,pz,qx,qy,qz header"},
+      {"", "line 1: the header must be px,py,pz,qx,qy,qz"},
   };
   for (const auto& [text, expect] : cases) {
     SCOPED_TRACE(expect);
@@ -240,8 +240,8 @@ TEST(EvalDataset, JsonPairFilesAndRelativePaths) {
   ASSERT_EQ(d.objects.size(), 1u);
   EXPECT_EQ(d.objects[0].name, "b");
   EXPECT_EQ(fs::path(d.objects[0].mesh_path), dir / "gt" / ".." / "box.stl");
-  ASSERT_EQ(d.objects[0].truth.pairs.size(), 1u);
-  EXPECT_EQ(d.objects[0].truth.pairs[0].q_input, Eigen::Vector3d(26.7525, 17.3363, 12.5));
+  ASSERT_EQ(d.objects[0].truth.size(), 1u);
+  EXPECT_EQ(d.objects[0].truth[0].q, Eigen::Vector3d(26.7525, 17.3363, 12.5));
   fs::remove_all(dir);
 }
 
@@ -259,16 +259,18 @@ TEST(EvalDataset, SampleGroundTruthIsOnTheSurfacesWithItsEpsilon) {
     const TriangleMesh unit = normalized(loaded.mesh, n);
     const SurfaceQuery surface(unit);
     const WrenchFrame frame = wrenchFrame(unit, Eigen::Vector3d::Zero());
-    ASSERT_EQ(o.truth.pairs.size(), 5u);
-    ASSERT_EQ(o.truth.extra_columns, std::vector<std::string>{"epsilon"});
-    for (size_t k = 0; k < o.truth.pairs.size(); ++k) {
-      const Eigen::Vector3d p = n.toUnit(o.truth.pairs[k].p_input);
-      const Eigen::Vector3d q = n.toUnit(o.truth.pairs[k].q_input);
+    const nlohmann::json file = nlohmann::json::parse(readText(o.pairs_path));
+    ASSERT_EQ(o.truth.size(), 5u);
+    ASSERT_EQ(file["pairs"].size(), 5u);
+    for (size_t k = 0; k < o.truth.size(); ++k) {
+      const double recorded = file["pairs"][k]["epsilon"].get<double>();
+      const Eigen::Vector3d p = n.toUnit(o.truth[k].p);
+      const Eigen::Vector3d q = n.toUnit(o.truth[k].q);
       EXPECT_LT(surface.closestPoint(p).distance, 1e-9);
       EXPECT_LT(surface.closestPoint(q).distance, 1e-9);
       const double eps = pairEpsilon(surface, frame, p, q, EpsilonOptions{});
       EXPECT_GT(eps, 0.0);
-      EXPECT_NEAR(eps, o.truth.extra[k][0], 1e-9 * o.truth.extra[k][0]) << "pair " << k;
+      EXPECT_NEAR(eps, recorded, 1e-9 * recorded) << "pair " << k;
     }
   }
 }
@@ -280,10 +282,10 @@ TEST(GraspEvaluation, PaperSettingRanksAsTheAnalysis) {
   object.name = "duck";
   object.mesh_path = std::string(DKGRASP_TEST_DATA) + "/duck.obj";
   object.pairs_path = "inline";
-  ContactPoints c;
-  c.p_input = {0.0, 0.0, 0.0};
-  c.q_input = {1.0, 0.0, 0.0};
-  object.truth.pairs = {c};
+  ContactPair c;
+  c.p = {0.0, 0.0, 0.0};
+  c.q = {1.0, 0.0, 0.0};
+  object.truth = {c};
   EvalOptions o;
   o.analysis.model.level = 2;
   o.analysis.grasp.search.top_k = 15;

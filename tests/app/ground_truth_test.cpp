@@ -1,5 +1,5 @@
-// `dkgrasp ground-truth` on the real binary: a CSV that `eval` reads back, the same bytes on a
-// second run, and nothing written for a bad mesh.
+// `dkgrasp ground-truth` on the real binary: a JSON file that `eval` reads back, the same bytes on
+// a second run, and nothing written for a bad mesh.
 #include <gtest/gtest.h>
 #include <sys/wait.h>
 #include <unistd.h>
@@ -7,10 +7,11 @@
 #include <filesystem>
 #include <fstream>
 #include <iterator>
+#include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
 
-#include "app/contact_pair_file.h"
+#include "app/contact_pairs_file.h"
 #include "core/errors.h"
 
 namespace dk::test {
@@ -53,38 +54,40 @@ class GroundTruthCommand : public ::testing::Test {
 
 TEST_F(GroundTruthCommand, BoxGivesSeparatedAntipodalPairsReproducibly) {
   const std::string box = std::string(DKGRASP_TEST_DATA) + "/box_25mm.stl";
-  const fs::path csv = dir_ / "gt" / "box.csv";
-  ASSERT_EQ(run({box, "-o", csv.string(), "--samples", "300", "--pairs", "4"}), 0) << err_;
-  EXPECT_EQ(out_, csv.string() + "\n");
-  const ContactPairFile file = readContactPairs(csv.string());
-  ASSERT_EQ(file.pairs.size(), 4u);
-  ASSERT_EQ(file.extra_columns, std::vector<std::string>{"epsilon"});
-  for (size_t k = 0; k < file.pairs.size(); ++k) {
-    const double eps = file.extra[k][0];
+  const fs::path file_path = dir_ / "gt" / "box.json";
+  ASSERT_EQ(run({box, "-o", file_path.string(), "--samples", "300", "--pairs", "4"}), 0) << err_;
+  EXPECT_EQ(out_, file_path.string() + "\n");
+  const std::vector<ContactPair> pairs = readContactPairs(file_path.string());
+  const nlohmann::json file = nlohmann::json::parse(readText(file_path));
+  ASSERT_EQ(pairs.size(), 4u);
+  EXPECT_EQ(file["ground_truth"]["samples"], 300);
+  EXPECT_EQ(file["ground_truth"]["mesh"], "box_25mm.stl");
+  for (size_t k = 0; k < pairs.size(); ++k) {
+    const double eps = file["pairs"][k]["epsilon"].get<double>();
     EXPECT_GT(eps, 0.0);
     if (k > 0) {
-      EXPECT_LE(eps, file.extra[k - 1][0]);
+      EXPECT_LE(eps, file["pairs"][k - 1]["epsilon"].get<double>());
     }
     // Input coordinates: on the box's faces, which span (1.75, 4.84, 0) to (26.75, 29.84, 25).
     const Eigen::Vector3d lo(1.7525228, 4.8363113, 0.0), hi(26.7525234, 29.8363113, 25.0);
-    for (const Eigen::Vector3d& p : {file.pairs[k].p_input, file.pairs[k].q_input}) {
+    for (const Eigen::Vector3d& p : {pairs[k].p, pairs[k].q}) {
       const double to_face = std::min((p - lo).minCoeff(), (hi - p).minCoeff());
       EXPECT_NEAR(to_face, 0.0, 1e-4);
     }
   }
-  const std::string first = readText(csv);
-  ASSERT_EQ(run({box, "-o", csv.string(), "--samples", "300", "--pairs", "4"}), 0) << err_;
-  EXPECT_EQ(readText(csv), first);
+  const std::string first = readText(file_path);
+  ASSERT_EQ(run({box, "-o", file_path.string(), "--samples", "300", "--pairs", "4"}), 0) << err_;
+  EXPECT_EQ(readText(file_path), first);
 }
 
 TEST_F(GroundTruthCommand, BadMeshWritesNothing) {
   const fs::path junk = dir_ / "junk.obj";
   std::ofstream(junk) << "not a mesh\n";
-  const fs::path csv = dir_ / "gt" / "junk.csv";
-  EXPECT_EQ(run({junk.string(), "-o", csv.string()}), kExitBadInput);
+  const fs::path file_path = dir_ / "gt" / "junk.json";
+  EXPECT_EQ(run({junk.string(), "-o", file_path.string()}), kExitBadInput);
   EXPECT_EQ(std::count(err_.begin(), err_.end(), '\n'), 1) << err_;
   EXPECT_FALSE(fs::exists(dir_ / "gt"));
-  EXPECT_EQ(run({junk.string(), "-o", csv.string(), "--samples", "1"}), kExitUsage);
+  EXPECT_EQ(run({junk.string(), "-o", file_path.string(), "--samples", "1"}), kExitUsage);
 }
 
 }  // namespace
