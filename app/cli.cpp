@@ -9,6 +9,8 @@
 #include <string_view>
 
 #include "app/analyze_command.h"
+#include "app/eval_command.h"
+#include "app/ground_truth_command.h"
 #include "app/output_files.h"
 #include "app/run_command.h"
 #include "app/score_command.h"
@@ -29,6 +31,8 @@ int runCli(int argc, char** argv) {
   addRunCommand(app, run);
   addScoreCommand(app, run);
   addTurntableCommand(app, run);
+  addEvalCommand(app, run);
+  addGroundTruthCommand(app, run);
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {
