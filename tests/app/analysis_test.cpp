@@ -7,6 +7,7 @@
 #include <filesystem>
 #include <fstream>
 #include <random>
+#include <unistd.h>
 
 #include "app/analysis_json.h"
 
@@ -45,8 +46,8 @@ INSTANTIATE_TEST_SUITE_P(Meshes, RealMeshFit,
                                            FitCase{"ycb_006_mustard_bottle.obj", 0},
                                            FitCase{"l_corner.off", 0}, FitCase{"bunny_npm.obj", 1},
                                            FitCase{"spool.off", 2}, FitCase{"dino.off", 8}),
-                         [](const auto& info) {
-                           std::string s = info.param.mesh;
+                         [](const auto& test_info) {
+                           std::string s = test_info.param.mesh;
                            return s.substr(0, s.find('.'));
                          });
 
@@ -70,7 +71,7 @@ TriangleMesh moveMesh(const TriangleMesh& m, const Eigen::Matrix3d& r, const Eig
 
 // Writes `mesh` as an OBJ so the moved copy goes through the whole pipeline, loader included.
 std::string writeObj(const TriangleMesh& mesh, const std::string& name) {
-  const auto path = std::filesystem::temp_directory_path() / name;
+  const auto path = std::filesystem::temp_directory_path() / (std::to_string(::getpid()) + "_" + name);
   std::ofstream out(path);
   out.precision(17);
   for (int i = 0; i < mesh.vertexCount(); ++i)
@@ -182,8 +183,8 @@ TEST_P(FreeFormInvariance, KernelsAndBestGraspBarelyMove) {
 
 INSTANTIATE_TEST_SUITE_P(Meshes, FreeFormInvariance,
                          ::testing::Values("duck.obj", "ycb_006_mustard_bottle.obj"),
-                         [](const auto& info) {
-                           std::string s = info.param;
+                         [](const auto& test_info) {
+                           std::string s = test_info.param;
                            return s.substr(0, s.find('.'));
                          });
 
@@ -243,10 +244,11 @@ TEST(Analysis, FingersTooWideForTheSpoolCoreAreRejected) {
   // Nor can these fingers reach anything else with F > 0 (the flange face's annulus around the
   // hub is narrower than they are), and the warning says why the list is empty.
   EXPECT_LT(b.grasps.search.top.size(), a.grasps.search.top.size());
-  if (b.grasps.search.top.empty())
+  if (b.grasps.search.top.empty()) {
     EXPECT_NE(std::find_if(b.warnings.begin(), b.warnings.end(),
                            [](const std::string& w) { return w.find("gripper") != std::string::npos; }),
               b.warnings.end());
+  }
 }
 
 }  // namespace

@@ -13,6 +13,7 @@
 #include <opencv2/imgproc.hpp>
 #include <set>
 #include <sstream>
+#include <unistd.h>
 
 #include "app/analysis.h"
 #include "app/figure_scenes.h"
@@ -31,7 +32,8 @@ constexpr int kSize = 256;  // panel size for the tests: small and quick
 std::string data(const std::string& name) { return std::string(DKGRASP_TEST_DATA) + "/" + name; }
 
 fs::path freshDir(const std::string& name) {
-  const fs::path dir = fs::temp_directory_path() / "dkgrasp_sheet_test" / name;
+  const fs::path dir = fs::temp_directory_path() /
+                        ("dkgrasp_sheet_test_" + std::to_string(::getpid())) / name;
   fs::remove_all(dir);
   fs::create_directories(dir);
   return dir;
@@ -82,7 +84,8 @@ FigureRenderer& figureRenderer() {
 
 // A latitude-longitude sphere of radius 1 (a mesh unrelated to TI's grid), as an OBJ file.
 std::string writeSphereObj() {
-  const fs::path path = fs::temp_directory_path() / "dkgrasp_sheet_test_sphere.obj";
+  const fs::path path = fs::temp_directory_path() /
+                        ("dkgrasp_sheet_test_sphere_" + std::to_string(::getpid()) + ".obj");
   std::ofstream out(path);
   out.precision(17);
   constexpr int kRings = 48, kSegments = 96;

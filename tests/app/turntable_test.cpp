@@ -15,6 +15,7 @@
 #include <opencv2/imgproc.hpp>
 #include <opencv2/videoio.hpp>
 #include <sstream>
+#include <unistd.h>
 
 #include "app/analysis.h"
 #include "app/terminal_progress.h"
@@ -39,7 +40,8 @@ constexpr int kSize = 192;
 std::string data(const std::string& name) { return std::string(DKGRASP_TEST_DATA) + "/" + name; }
 
 fs::path freshDir(const std::string& name) {
-  const fs::path dir = fs::temp_directory_path() / "dkgrasp_turntable_test" / name;
+  const fs::path dir = fs::temp_directory_path() /
+                        ("dkgrasp_turntable_test_" + std::to_string(::getpid())) / name;
   fs::remove_all(dir);
   fs::create_directories(dir.parent_path());
   return dir;
@@ -273,7 +275,8 @@ TEST(Turntable, TheLightRidesWithTheCamera) {
   // everywhere: its brightest spot sits at the same place on its disc in every frame (near the
   // middle: the headlight; a little towards the view-fixed fill light). A light fixed in the
   // world would move across it as the camera turns.
-  const fs::path mesh = fs::temp_directory_path() / "dkgrasp_turntable_test_sphere.obj";
+  const fs::path mesh = fs::temp_directory_path() /
+                        ("dkgrasp_turntable_test_sphere_" + std::to_string(::getpid()) + ".obj");
   {
     std::ofstream out(mesh);
     constexpr int kRings = 32, kSegments = 64;

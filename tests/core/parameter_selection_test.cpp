@@ -63,7 +63,9 @@ TEST(ParameterSelection, GridFindsTheConstructedOptimum) {
   // The optimum is unique: every other setting has a false positive.
   for (const SettingFigures& f : s.settings) {
     const bool optimum = f.setting.a == 4.0 && f.setting.b == 6.0 && f.setting.c == 8.0;
-    if (!optimum && f.setting.c > 0) EXPECT_GT(f.counts.fp, 0);
+    if (!optimum && f.setting.c > 0) {
+      EXPECT_GT(f.counts.fp, 0);
+    }
   }
   // The curves pass through the best, one parameter varying each.
   for (int k = 0; k < 3; ++k) {
@@ -72,8 +74,11 @@ TEST(ParameterSelection, GridFindsTheConstructedOptimum) {
     for (const SettingFigures& f : s.curves[k]) {
       const double held[3] = {f.setting.a, f.setting.b, f.setting.c};
       const double best[3] = {4.0, 6.0, 8.0};
-      for (int j = 0; j < 3; ++j)
-        if (j != k) EXPECT_EQ(held[j], best[j]);
+      for (int j = 0; j < 3; ++j) {
+        if (j != k) {
+          EXPECT_EQ(held[j], best[j]);
+        }
+      }
       at_best += f.counts.tp == 6;
     }
     EXPECT_EQ(at_best, 1) << "curve " << k;
