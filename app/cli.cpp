@@ -9,7 +9,9 @@
 #include <string_view>
 
 #include "app/analyze_command.h"
+#include "app/batch_command.h"
 #include "app/output_files.h"
+#include "app/report_command.h"
 #include "app/run_command.h"
 #include "app/sheet_command.h"
 #include "core/errors.h"
@@ -25,6 +27,8 @@ int runCli(int argc, char** argv) {
   addAnalyzeCommand(app, run);
   addSheetCommand(app, run);
   addRunCommand(app, run);
+  addReportCommand(app, run);
+  addBatchCommand(app, run);
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {
