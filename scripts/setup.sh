@@ -12,6 +12,8 @@ packages=(
   # Images and video without Qt: libopencv-dev would drag in Qt5 and VTK (~1 GB).
   libopencv-core-dev libopencv-imgproc-dev libopencv-imgcodecs-dev libopencv-videoio-dev
   libwebp-dev libfreetype-dev fonts-dejavu-core
+  # The report pages are tested in a real browser (tests/app/report_browser_test.cpp).
+  chromium
 )
 
 missing=()
