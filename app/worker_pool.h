@@ -24,10 +24,12 @@ class WorkQueue {
 };
 
 /// Forks min(jobs, count) workers; each runs `worker_main(queue, worker)` (worker = 0, 1, ...)
-/// and exits 0 when it returns, 1 when it throws. The caller must not have started threads
-/// (OpenMP, GL) before: a forked child gets only the calling thread. Waits for all workers and
-/// returns one line for each worker that did not exit 0 ("worker 1 killed by signal 9").
-/// Throws std::runtime_error when the pipe or a process cannot be made.
+/// and exits 0 when it returns, 1 when it throws. A worker that dies while jobs are left is
+/// replaced (up to `count` times in all), so that a job that crashes its worker costs only
+/// itself. The caller must not have started threads (OpenMP, GL) nor have other children:
+/// a forked child gets only the calling thread, and ended children are reaped with
+/// waitpid(-1). Returns one line for each worker that did not exit 0 ("worker 1 killed by
+/// signal 9"). Throws std::runtime_error when the pipe or a process cannot be made.
 std::vector<std::string> runInWorkers(size_t count, int jobs,
                                       const std::function<void(WorkQueue&, int)>& worker_main);
 

@@ -242,6 +242,48 @@ TEST_F(BatchTest, ResumesAfterAKill) {
   for (const std::string& n : names) EXPECT_NE(html.find("object-" + n + "\""), std::string::npos);
 }
 
+TEST_F(BatchTest, AWorkerThatDiesCostsOnlyItsObject) {
+  // One worker; kill it while it works on the first object: a new worker does the rest, the
+  // first object is listed as failed with the reason, and a rerun completes it.
+  std::string text;
+  for (int i = 0; i < 3; ++i) text += kBox + "\n";
+  const fs::path manifest = root_ / "list.txt";
+  writeText(manifest, text);
+  const fs::path out = root_ / "out";
+  std::vector<std::string> args = {"batch", manifest.string(), "-o", out.string(), "--jobs", "1"};
+  args.insert(args.end(), kSmall.begin(), kSmall.end());
+  const pid_t pid = test::startDkgrasp(args, scratch_);
+  ASSERT_GT(pid, 0);
+  // The worker makes the object's folder when it starts on it.
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(120);
+  while (!fs::exists(out / "box_25mm") && std::chrono::steady_clock::now() < deadline)
+    std::this_thread::sleep_for(std::chrono::milliseconds(5));
+  const std::string children =
+      readFile("/proc/" + std::to_string(pid) + "/task/" + std::to_string(pid) + "/children");
+  std::istringstream ids(children);
+  pid_t worker = 0;
+  ASSERT_TRUE(ids >> worker) << "no worker process found";
+  ASSERT_FALSE(statusOk(out / "box_25mm")) << "the first object finished before the kill";
+  ::kill(worker, SIGKILL);
+  int status = 0;
+  ASSERT_EQ(::waitpid(pid, &status, 0), pid);
+  ASSERT_TRUE(WIFEXITED(status)) << readFile(scratch_ / "stderr.txt");
+  EXPECT_EQ(WEXITSTATUS(status), kExitPartial) << readFile(scratch_ / "stderr.txt");
+  EXPECT_FALSE(statusOk(out / "box_25mm"));
+  const nlohmann::json failed = nlohmann::json::parse(readFile(out / "box_25mm" / "status.json"));
+  EXPECT_NE(failed.at("error").get<std::string>().find("killed by signal 9"), std::string::npos)
+      << failed.dump();
+  EXPECT_TRUE(statusOk(out / "box_25mm-2"));
+  EXPECT_TRUE(statusOk(out / "box_25mm-3"));
+  EXPECT_NE(readFile(out / "index.html").find("killed by signal 9"), std::string::npos);
+
+  const RunResult again = runDkgrasp(args, scratch_);
+  EXPECT_EQ(again.code(), kExitOk) << again.err;
+  EXPECT_NE(again.err.find("2 skipped (complete), 1 run, 0 failed"), std::string::npos)
+      << again.err;
+  EXPECT_TRUE(statusOk(out / "box_25mm"));
+}
+
 TEST_F(BatchTest, RerunsSkipCompleteObjectsRetryFailedOnesAndRedoOnOtherOptions) {
   const fs::path manifest = root_ / "list.txt";
   writeText(manifest, kBox + "\n" + kGarbage + "\n");
