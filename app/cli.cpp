@@ -14,6 +14,7 @@
 #include "app/report_command.h"
 #include "app/run_command.h"
 #include "app/sheet_command.h"
+#include "app/turntable_command.h"
 #include "core/errors.h"
 
 namespace dk {
@@ -29,6 +30,7 @@ int runCli(int argc, char** argv) {
   addRunCommand(app, run);
   addReportCommand(app, run);
   addBatchCommand(app, run);
+  addTurntableCommand(app, run);
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {

@@ -12,20 +12,18 @@ namespace dk {
 
 /// The turntable of every object of a report; frames = 0 draws none.
 struct ObjectTurntableOptions {
-  int frames = 72;                  ///< frames per 360 degrees; 0: no turntable
-  int size = 720;                   ///< pixels, square
+  int frames = 72;                  ///< frames per 360 degrees, 4..3600; 0: no turntable
+  int size = 720;                   ///< pixels, square, even, 128..4096
   std::vector<std::string> layers;  ///< empty: the turntable's default layers
 };
 
-/// Throws UsageError naming the first option out of range.
+/// Throws UsageError naming the first option out of range (as `turntable` checks them).
 void validate(const ObjectTurntableOptions& options);
 
-/// Whether this build can draw turntables.
-bool turntableAvailable();
-
-/// Writes DIR/turntable.mp4 and DIR/turntable.webp (nothing when frames = 0 or the build has
-/// no turntable). Throws as the turntable does (OutputError, std::runtime_error).
+/// Writes DIR/turntable.mp4 and DIR/turntable.webp (nothing when frames = 0), the orbit about
+/// `up_axis`, quietly. Throws as writeTurntable (UsageError, OutputError, std::runtime_error).
 void writeObjectTurntable(const Analysis& analysis, const ObjectTurntableOptions& options,
-                          FigureRenderer& renderer, const std::filesystem::path& dir);
+                          const std::string& up_axis, FigureRenderer& renderer,
+                          const std::filesystem::path& dir);
 
 }  // namespace dk

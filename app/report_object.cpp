@@ -28,7 +28,8 @@ void removeEarlierOutputs(const fs::path& folder) {
       "(status\\.json|index\\.html|thumb\\.png|sheet\\.png|analysis\\.json|model\\.ply|"
       "turntable\\.(mp4|webp))(\\.tmp-[0-9]+)?");
   const std::regex image("[A-Za-z0-9-]+\\.png(\\.tmp-[0-9]+)?");
-  const std::regex temporary(".*\\.tmp-[0-9]+");
+  // writeFileAtomically's NAME.tmp-PID, the turntable's .turntable.tmp-PID.mp4.
+  const std::regex temporary(".*\\.tmp-[0-9]+|\\.turntable\\.tmp-[0-9]+\\.mp4");
   std::vector<fs::path> doomed;
   for (const auto& entry : fs::directory_iterator(folder, error)) {
     const std::string name = entry.path().filename().string();
@@ -70,7 +71,7 @@ void writeObjectFiles(const ObjectJob& job, const ObjectOptions& options,
   files.insert(files.begin(), thumbnail(analysis, figures.axes, *renderer, options.thumbnail_px));
   writeAnalysisFiles(analysis, job.folder, options.sheet.per_node);
   writeSheetFiles(files, job.folder);
-  writeObjectTurntable(analysis, options.turntable, *renderer, job.folder);
+  writeObjectTurntable(analysis, options.turntable, options.sheet.up_axis, *renderer, job.folder);
   if (analysis.grasps.search.top.empty()) {
     status.error = "no force-closure grasp found";
   } else {

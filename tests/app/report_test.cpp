@@ -65,14 +65,6 @@ size_t countOf(const std::string& text, const std::string& what) {
 size_t htmlRows(const std::string& html) { return countOf(html, "<tr class="); }
 size_t markdownRows(const std::string& md) { return countOf(md, "\n| ") - 1; }
 
-bool builtWithTurntable() {
-#if __has_include("app/turntable.h")
-  return true;
-#else
-  return false;
-#endif
-}
-
 class ReportTest : public ::testing::Test {
  protected:
   void SetUp() override {
@@ -129,12 +121,10 @@ TEST_F(ReportTest, TwoGoodMeshesAndABadFile) {
     EXPECT_FALSE(readJson(folder / "analysis.json").at("grasps").empty());
     const std::string object_page = readFile(folder / "index.html");
     EXPECT_NE(object_page.find("panels/01-input.png"), std::string::npos);
-    if (builtWithTurntable()) {
-      EXPECT_TRUE(fs::is_regular_file(folder / "turntable.mp4"));
-      EXPECT_TRUE(fs::is_regular_file(folder / "turntable.webp"));
-      EXPECT_NE(html.find(std::string(name) + "/turntable.mp4"), std::string::npos);
-      EXPECT_NE(object_page.find("<video"), std::string::npos);
-    }
+    EXPECT_TRUE(fs::is_regular_file(folder / "turntable.mp4"));
+    EXPECT_TRUE(fs::is_regular_file(folder / "turntable.webp"));
+    EXPECT_NE(html.find(std::string(name) + "/turntable.mp4"), std::string::npos);
+    EXPECT_NE(object_page.find("<video src=\"turntable.mp4\""), std::string::npos);
     expectLinksResolve(folder / "index.html");
   }
   const nlohmann::json bad = readJson(out / "garbage" / "status.json");
@@ -233,7 +223,9 @@ TEST_F(ReportTest, UsageErrors) {
       {"report", kBox, "-o", out.string(), "--jobs", "0"},               // no worker
       {"report", kBox, "-o", out.string(), "--size", "64"},              // panel too small
       {"report", kBox, "-o", out.string(), "--turntable-frames", "-1"},  // negative frames
-      {"report", kBox, "-o", out.string(), "--merge", root_.string()},   // both
+      {"report", kBox, "-o", out.string(), "--turntable-size", "129"},   // odd: H.264 refuses
+      {"report", kBox, "-o", out.string(), "--turntable-layers", "kernels,nonsense"},
+      {"report", kBox, "-o", out.string(), "--merge", root_.string()},  // both
   };
   for (const std::vector<std::string>& args : cases) {
     const RunResult r = runDkgrasp(args, scratch_, 60);
