@@ -10,9 +10,12 @@
 
 #include "app/analyze_command.h"
 #include "app/batch_command.h"
+#include "app/eval_command.h"
+#include "app/ground_truth_command.h"
 #include "app/output_files.h"
 #include "app/report_command.h"
 #include "app/run_command.h"
+#include "app/score_command.h"
 #include "app/sheet_command.h"
 #include "app/turntable_command.h"
 #include "core/errors.h"
@@ -30,7 +33,10 @@ int runCli(int argc, char** argv) {
   addRunCommand(app, run);
   addReportCommand(app, run);
   addBatchCommand(app, run);
+  addScoreCommand(app, run);
   addTurntableCommand(app, run);
+  addEvalCommand(app, run);
+  addGroundTruthCommand(app, run);
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {
