@@ -9,9 +9,11 @@
 #include <string_view>
 
 #include "app/analyze_command.h"
+#include "app/batch_command.h"
 #include "app/eval_command.h"
 #include "app/ground_truth_command.h"
 #include "app/output_files.h"
+#include "app/report_command.h"
 #include "app/run_command.h"
 #include "app/score_command.h"
 #include "app/sheet_command.h"
@@ -29,6 +31,8 @@ int runCli(int argc, char** argv) {
   addAnalyzeCommand(app, run);
   addSheetCommand(app, run);
   addRunCommand(app, run);
+  addReportCommand(app, run);
+  addBatchCommand(app, run);
   addScoreCommand(app, run);
   addTurntableCommand(app, run);
   addEvalCommand(app, run);
