@@ -25,12 +25,7 @@
 #include "core/errors.h"
 #include "core/mesh_loading.h"
 #include "core/mesh_topology.h"
-
-namespace dk::test {
-// Defined in cli_errors_test.cpp (tests/app has no shared header).
-int runUnderTimeout(const std::vector<std::string>& command, const std::string& cwd,
-                    const std::string& capture_dir, std::string& out, std::string& err);
-}  // namespace dk::test
+#include "tests/app/run_binary.h"
 
 namespace dk {
 namespace {
@@ -138,15 +133,7 @@ const char* const kLoadingWarnings[] = {
     "orientation:", "components",   "genus",        "ignored",
     "unused vert",  "binary STL",   "split "};
 
-struct Outcome {
-  int status = -1;
-  std::string out;
-  std::string err;
-
-  bool exited() const { return status >= 0 && WIFEXITED(status); }
-  int code() const { return exited() ? WEXITSTATUS(status) : -1; }
-  long errLines() const { return std::count(err.begin(), err.end(), '\n'); }
-};
+using Outcome = test::BinaryRun;
 
 // Each test gets an empty `parent_` in which `dir_` (the -o folder) does not exist yet.
 class BadInputFixture {
@@ -173,10 +160,8 @@ class BadInputFixture {
   }
 
   Outcome run(const std::vector<std::string>& command, const fs::path& cwd = {}) const {
-    Outcome r;
-    r.status = test::runUnderTimeout(command, cwd.empty() ? parent_.string() : cwd.string(),
-                                     capture_.string(), r.out, r.err);
-    return r;
+    return test::runUnderTimeout(command, cwd.empty() ? parent_.string() : cwd.string(),
+                                 capture_.string());
   }
 
   Outcome analyze(const fs::path& mesh, std::vector<std::string> extra = {"--level", "2"}) const {

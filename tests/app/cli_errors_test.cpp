@@ -1,83 +1,18 @@
 // The command line's usage errors, run on the real binary (DKGRASP_BINARY): each exits 2 with
 // exactly one line on stderr, nothing on stdout, and no output folder. Also --help and
-// --version. The process runner defined here is shared with bad_input_test.cpp.
-#include <fcntl.h>
+// --version.
 #include <gtest/gtest.h>
-#include <spawn.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
 #include <algorithm>
-#include <cerrno>
-#include <cstring>
 #include <filesystem>
 #include <fstream>
-#include <iterator>
 #include <string>
 #include <vector>
 
 #include "core/errors.h"
-
-extern char** environ;
-
-namespace dk::test {
-
-namespace fs = std::filesystem;
-
-/// Runs `command` (a program found on PATH or by its path, then its arguments) under
-/// `timeout -k 5 60`, so that a hang fails instead of blocking, in `cwd` (empty: this
-/// process's), with OMP_NUM_THREADS=1; stdout and stderr go to `out` and `err`. Returns the
-/// wait status as waitpid reports it (a timeout exits 124). The capture files live in
-/// `capture_dir`, which must exist and should not be the folder under test.
-int runUnderTimeout(const std::vector<std::string>& command, const std::string& cwd,
-                    const std::string& capture_dir, std::string& out, std::string& err) {
-  const std::string out_path = capture_dir + "/stdout.txt";
-  const std::string err_path = capture_dir + "/stderr.txt";
-  std::vector<std::string> argv_strings = {"timeout", "-k", "5", "60"};
-  argv_strings.insert(argv_strings.end(), command.begin(), command.end());
-  std::vector<char*> argv;
-  for (std::string& a : argv_strings) argv.push_back(a.data());
-  argv.push_back(nullptr);
-
-  std::vector<std::string> env_strings;
-  for (char** e = environ; *e != nullptr; ++e) {
-    if (std::strncmp(*e, "OMP_NUM_THREADS=", 16) != 0) env_strings.emplace_back(*e);
-  }
-  env_strings.emplace_back("OMP_NUM_THREADS=1");  // two shared cores
-  std::vector<char*> envp;
-  for (std::string& e : env_strings) envp.push_back(e.data());
-  envp.push_back(nullptr);
-
-  posix_spawn_file_actions_t actions;
-  posix_spawn_file_actions_init(&actions);
-  posix_spawn_file_actions_addopen(&actions, STDIN_FILENO, "/dev/null", O_RDONLY, 0);
-  posix_spawn_file_actions_addopen(&actions, STDOUT_FILENO, out_path.c_str(),
-                                   O_WRONLY | O_CREAT | O_TRUNC, 0644);
-  posix_spawn_file_actions_addopen(&actions, STDERR_FILENO, err_path.c_str(),
-                                   O_WRONLY | O_CREAT | O_TRUNC, 0644);
-  if (!cwd.empty()) posix_spawn_file_actions_addchdir_np(&actions, cwd.c_str());
-  pid_t pid = -1;
-  const int spawned = posix_spawnp(&pid, "timeout", &actions, nullptr, argv.data(), envp.data());
-  posix_spawn_file_actions_destroy(&actions);
-  if (spawned != 0) {
-    err = std::string("posix_spawnp failed: ") + std::strerror(spawned);
-    return -1;
-  }
-  int status = 0;
-  while (::waitpid(pid, &status, 0) < 0 && errno == EINTR) {
-  }
-  auto slurp = [](const std::string& path) {
-    std::ifstream in(path, std::ios::binary);
-    return std::string(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
-  };
-  out = slurp(out_path);
-  err = slurp(err_path);
-  fs::remove(out_path);
-  fs::remove(err_path);
-  return status;
-}
-
-}  // namespace dk::test
+#include "tests/app/run_binary.h"
 
 namespace dk {
 namespace {
@@ -86,15 +21,7 @@ namespace fs = std::filesystem;
 
 const std::string kBox = std::string(DKGRASP_TEST_DATA) + "/box_25mm.stl";
 
-struct Outcome {
-  int status = -1;
-  std::string out;
-  std::string err;
-
-  bool exited() const { return status >= 0 && WIFEXITED(status); }
-  int code() const { return exited() ? WEXITSTATUS(status) : -1; }
-  long errLines() const { return std::count(err.begin(), err.end(), '\n'); }
-};
+using Outcome = test::BinaryRun;
 
 // Each test gets an empty `parent_` in which `dir_` (the -o folder) does not exist yet.
 class CliErrorsTest : public ::testing::Test {
@@ -116,11 +43,9 @@ class CliErrorsTest : public ::testing::Test {
   }
 
   Outcome run(const std::vector<std::string>& args) const {
-    Outcome r;
     std::vector<std::string> command{DKGRASP_BINARY};
     command.insert(command.end(), args.begin(), args.end());
-    r.status = test::runUnderTimeout(command, parent_.string(), capture_.string(), r.out, r.err);
-    return r;
+    return test::runUnderTimeout(command, parent_.string(), capture_.string());
   }
 
   // Exit 2, one line on stderr mentioning `mention`, no stdout, nothing written anywhere.

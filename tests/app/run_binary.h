@@ -1,0 +1,32 @@
+// Running a program (usually the dkgrasp binary) as a child process under `timeout`, for the
+// tests that check exit codes, stderr lines and the files left behind.
+#pragma once
+
+#include <string>
+#include <vector>
+
+namespace dk::test {
+
+/// What a child process did: its wait status and everything it printed.
+struct BinaryRun {
+  int status = -1;  ///< as waitpid reports it; -1 when the process could not be started
+  std::string out;  ///< stdout
+  std::string err;  ///< stderr (or why the process could not be started)
+
+  /// True when the process ended by exit (not by a signal).
+  bool exited() const;
+  /// The exit code, or -1 when killed by a signal or never started.
+  int code() const;
+  /// Number of newline-terminated lines on stderr.
+  long errLines() const;
+};
+
+/// Runs `command` (a program found on PATH or by its path, then its arguments) under
+/// `timeout -k 5 60`, so that a hang fails (exit 124) instead of blocking, in `cwd` (empty:
+/// this process's), with stdin from /dev/null and OMP_NUM_THREADS=1. stdout and stderr are
+/// captured through files in `capture_dir`, which must exist and should not be the folder
+/// under test (the files are removed afterwards).
+BinaryRun runUnderTimeout(const std::vector<std::string>& command, const std::string& cwd,
+                          const std::string& capture_dir);
+
+}  // namespace dk::test
