@@ -21,6 +21,7 @@
 #include <fstream>
 #include <iterator>
 #include <memory>
+#include <new>
 #include <numeric>
 #include <optional>
 #include <sstream>
@@ -114,6 +115,17 @@ void validateOptions(const LoadOptions& options) {
   }
 }
 
+// A mesh of T triangles uses at most 3T vertices: more than that in a file are unused ones, so
+// the triangle limit bounds the memory a file's vertex list may take too.
+long vertexLimit(const LoadOptions& options) { return 3 * options.max_triangles; }
+
+InputError tooManyVertices(const std::string& path, long long vertices,
+                           const LoadOptions& options) {
+  return InputError(path, "too many vertices: " + std::to_string(vertices) + " (limit " +
+                              std::to_string(vertexLimit(options)) +
+                              ", three per triangle of the triangle limit)");
+}
+
 // assimp reports a missing or unreadable file as a parse failure; say what is really wrong.
 std::uintmax_t checkReadable(const std::string& path) {
   std::error_code error;
@@ -158,6 +170,34 @@ struct AssimpInput {
   std::optional<std::uint32_t> binary_stl_facets;
 };
 
+// assimp holds every facet of an ASCII STL in memory (some 370 bytes a triangle) before the
+// triangles could be counted; its "vertex" keywords are counted here first, streaming, so that
+// a file over the limit is refused before it is parsed.
+void checkAsciiStlCount(const std::string& path, const LoadOptions& options) {
+  std::FILE* file = std::fopen(path.c_str(), "rb");
+  if (file == nullptr) throw InputError(path, "cannot be opened for reading");
+  std::unique_ptr<std::FILE, int (*)(std::FILE*)> closer(file, &std::fclose);
+  constexpr std::string_view kKeyword = "vertex";
+  constexpr std::size_t kChunk = 1 << 20;
+  std::vector<char> buffer(kChunk + kKeyword.size());
+  std::size_t carried = 0;  // the last bytes of the previous chunk: a keyword may straddle two
+  long long vertices = 0;
+  for (std::size_t got; (got = std::fread(buffer.data() + carried, 1, kChunk, file)) > 0;) {
+    const std::string_view text(buffer.data(), carried + got);
+    for (std::size_t at = text.find(kKeyword); at != std::string_view::npos;
+         at = text.find(kKeyword, at + kKeyword.size())) {
+      ++vertices;
+    }
+    carried = std::min(text.size(), kKeyword.size() - 1);  // too short to hold a counted one
+    std::memmove(buffer.data(), text.data() + text.size() - carried, carried);
+  }
+  if (std::ferror(file)) throw InputError(path, "read error");
+  if (vertices / 3 > options.max_triangles) {
+    throw InputError(path, "too many triangles: " + std::to_string(vertices / 3) + " (limit " +
+                               std::to_string(options.max_triangles) + ")");
+  }
+}
+
 // assimp tells binary from ASCII STL by whether the header's triangle count matches the file
 // size; when the count lies it reports "failed to determine STL storage representation", or,
 // if the 80-byte header starts with "solid", reads the binary as an empty ASCII STL. Checking
@@ -177,7 +217,10 @@ AssimpInput checkStl(const std::string& path, std::uintmax_t size, const LoadOpt
       return u == 0 || (u < 32 && !std::isspace(u)) || u == 127;
     });
     if (text) {
-      if (first != std::string::npos && head.compare(first, 5, "solid") == 0) return {};
+      if (first != std::string::npos && head.compare(first, 5, "solid") == 0) {
+        checkAsciiStlCount(path, options);
+        return {};
+      }
       throw InputError(path, "not an STL file: text that does not start with 'solid'");
     }
     if (size < kBinaryStlHeader) {
@@ -206,32 +249,50 @@ AssimpInput checkStl(const std::string& path, std::uintmax_t size, const LoadOpt
   return binary;
 }
 
-// Lines of a text file without comments or blank lines, with their 1-based line numbers.
-std::vector<std::pair<int, std::string>> contentLines(const std::string& text) {
-  std::vector<std::pair<int, std::string>> lines;
-  std::istringstream in(text);
-  std::string line;
-  for (int number = 1; std::getline(in, line); ++number) {
-    line = line.substr(0, line.find('#'));
-    if (line.find_first_not_of(" \t\r\f\v") != std::string::npos) {
-      lines.emplace_back(number, line);
+// The lines of a text that hold more than a comment, one at a time (only what the header's
+// counts ask for is ever looked at, so trailing junk costs no memory), with line numbers.
+class ContentLines {
+ public:
+  explicit ContentLines(std::string_view text) : rest_(text) {}
+
+  /// Sets `line` to the next line with content, its comment cut off; false at the end.
+  bool next(std::string& line) {
+    while (!rest_.empty()) {
+      const std::size_t end = rest_.find('\n');
+      std::string_view raw = rest_.substr(0, end);
+      rest_.remove_prefix(end == std::string_view::npos ? rest_.size() : end + 1);
+      ++number_;
+      raw = raw.substr(0, raw.find('#'));
+      if (raw.find_first_not_of(" \t\r\f\v") != std::string_view::npos) {
+        line.assign(raw);
+        ++taken_;
+        return true;
+      }
     }
+    return false;
   }
-  return lines;
-}
+  long number() const { return number_; }  ///< 1-based number of the line last returned
+  long taken() const { return taken_; }    ///< lines returned so far
+
+ private:
+  std::string_view rest_;
+  long number_ = 0;
+  long taken_ = 0;
+};
 
 // assimp's OFF reader takes comment lines inside the face list for faces and drops as many real
 // faces from the end (CGAL writes such comments), clamps out-of-range indices and skips
 // polygons of more than 9 vertices. So the file is checked here and handed to assimp as a
 // plain OFF without comments.
 AssimpInput checkOff(const std::string& path, const LoadOptions& options) {
-  const std::vector<std::pair<int, std::string>> lines = contentLines(readFile(path));
-  if (lines.empty()) throw InputError(path, "not an OFF file: only comments and blank lines");
+  const std::string text = readFile(path);
+  ContentLines lines(text);
+  std::string line;
+  if (!lines.next(line)) throw InputError(path, "not an OFF file: only comments and blank lines");
 
-  std::istringstream header(lines[0].second);
+  std::istringstream header(line);
   std::string keyword;
   header >> keyword;
-  std::size_t next_line = 1;
   bool homogeneous = false;
   const std::size_t off_at = keyword.size() >= 3 ? keyword.size() - 3 : 0;
   if (keyword.size() >= 3 && keyword.compare(off_at, 3, "OFF") == 0) {
@@ -250,7 +311,7 @@ AssimpInput checkOff(const std::string& path, const LoadOptions& options) {
   } else if (keyword.empty() || !std::isdigit(static_cast<unsigned char>(keyword[0]))) {
     throw InputError(path, "not an OFF file: the first word is '" + printable(keyword) + "'");
   } else {
-    header.str(lines[0].second);  // no keyword: the counts start the file
+    header.str(line);  // no keyword: the counts start the file
     header.clear();
   }
 
@@ -268,8 +329,8 @@ AssimpInput checkOff(const std::string& path, const LoadOptions& options) {
       ++have;
     }
     if (have >= 2) break;  // the edge count is optional in practice
-    if (next_line >= lines.size()) throw InputError(path, "invalid OFF header: missing counts");
-    header.str(lines[next_line++].second);
+    if (!lines.next(line)) throw InputError(path, "invalid OFF header: missing counts");
+    header.str(line);
     header.clear();
   }
   const long vertex_count = counts[0];
@@ -280,19 +341,24 @@ AssimpInput checkOff(const std::string& path, const LoadOptions& options) {
                                std::to_string(vertex_count) + " vertices (limit " +
                                std::to_string(options.max_triangles) + " triangles)");
   }
-  const long lines_left = static_cast<long>(lines.size() - next_line);
-  if (lines_left < vertex_count + face_count) {
-    throw InputError(path, "OFF header claims " + std::to_string(vertex_count) + " vertices and " +
-                               std::to_string(face_count) + " faces but the file holds " +
-                               std::to_string(lines_left) + " data lines");
-  }
+  if (vertex_count > vertexLimit(options)) throw tooManyVertices(path, vertex_count, options);
+  const long header_lines = lines.taken();
+  auto nextDataLine = [&] {
+    if (!lines.next(line)) {
+      throw InputError(path, "OFF header claims " + std::to_string(vertex_count) +
+                                 " vertices and " + std::to_string(face_count) +
+                                 " faces but the file holds " +
+                                 std::to_string(lines.taken() - header_lines) + " data lines");
+    }
+  };
 
   std::ostringstream out;
   out.precision(17);
   out << "OFF\n" << vertex_count << ' ' << face_count << " 0\n";
   for (long i = 0; i < vertex_count; ++i) {
-    const auto& [number, text] = lines[next_line++];
-    const char* cursor = text.c_str();
+    nextDataLine();
+    const long number = lines.number();
+    const char* cursor = line.c_str();
     double x[4] = {0.0, 0.0, 0.0, 1.0};
     for (int k = 0; k < (homogeneous ? 4 : 3); ++k) {
       char* end = nullptr;
@@ -307,8 +373,9 @@ AssimpInput checkOff(const std::string& path, const LoadOptions& options) {
   }
   long triangles = 0;
   for (long f = 0; f < face_count; ++f) {
-    const auto& [number, text] = lines[next_line++];
-    std::istringstream face(text);
+    nextDataLine();
+    const long number = lines.number();
+    std::istringstream face(line);
     long n = -1;
     face >> n;
     if (!face || n < 1) {
@@ -336,7 +403,7 @@ AssimpInput checkOff(const std::string& path, const LoadOptions& options) {
     throw InputError(path, "too many triangles: " + std::to_string(triangles) + " (limit " +
                                std::to_string(options.max_triangles) + ")");
   }
-  return {out.str(), "off", std::nullopt};
+  return {std::move(out).str(), "off", std::nullopt};
 }
 
 // assimp's PLY reader believes the header: when an element count lies, it reads the next
@@ -800,7 +867,7 @@ struct ObjFaces {
 class ObjReader {
  public:
   ObjReader(const std::string& path, const LoadOptions& options)
-      : path_(path), max_triangles_(options.max_triangles) {}
+      : path_(path), max_triangles_(options.max_triangles), max_vertices_(vertexLimit(options)) {}
 
   ObjFaces read() {
     std::FILE* file = std::fopen(path_.c_str(), "rb");
@@ -867,7 +934,8 @@ class ObjReader {
         coordinate = *value;
       }
       if (faces_.counts.vertices >= INT_MAX / 3) fail("too many vertices for 32-bit indices");
-      faces_.vertices.append() << x[0], x[1], x[2];
+      // Beyond the limit the file is refused once read: count, do not store.
+      if (faces_.counts.vertices < max_vertices_) faces_.vertices.append() << x[0], x[1], x[2];
       ++faces_.counts.vertices;
     } else if (keyword == "f" || keyword == "fo") {
       parseFace(line);
@@ -934,6 +1002,7 @@ class ObjReader {
 
   const std::string& path_;
   long max_triangles_;
+  long max_vertices_;
   long line_ = 0;
   std::vector<int> corners_;            // of the face being read
   Eigen::Index polygon_triangles_ = 0;  // triangles of the polygons so far
@@ -1022,7 +1091,9 @@ std::pair<TriangleMesh, SceneCounts> readObj(const std::string& path, const Load
     }
     throw InputError(path, "no vertices or faces in the file");
   }
-  if (counts.triangles > options.max_triangles) return {TriangleMesh{}, counts};
+  if (counts.triangles > options.max_triangles || counts.vertices > vertexLimit(options)) {
+    return {TriangleMesh{}, counts};  // refused by readMeshFile
+  }
   if (obj.largest_index > counts.vertices) {
     throw InputError(path, "line " + std::to_string(obj.largest_index_line) + ": vertex index " +
                                std::to_string(obj.largest_index) + " out of range (the file has " +
@@ -1166,7 +1237,11 @@ std::pair<TriangleMesh, SceneCounts> readWithAssimp(const std::string& path,
     throw InputError(path, "cannot be read as a mesh: " + oneLine(e.what(), path));
   }
   if (scene == nullptr) {
-    throw InputError(path, "cannot be read as a mesh: " + oneLine(importer.GetErrorString(), path));
+    // assimp catches std::bad_alloc and reports its what() as a read error: out of memory is
+    // not bad input (exit 1, not 3).
+    const std::string error = importer.GetErrorString();
+    if (error.find("bad_alloc") != std::string::npos) throw std::bad_alloc();
+    throw InputError(path, "cannot be read as a mesh: " + oneLine(error, path));
   }
 
   std::vector<Instance> instances = collectInstances(*scene);
@@ -1174,7 +1249,9 @@ std::pair<TriangleMesh, SceneCounts> readWithAssimp(const std::string& path,
   if (counts.vertices > INT_MAX || counts.faces > INT_MAX) {
     throw InputError(path, "too many vertices or faces for 32-bit indices");
   }
-  if (counts.triangles > options.max_triangles) return {TriangleMesh{}, counts};  // refused
+  if (counts.triangles > options.max_triangles || counts.vertices > vertexLimit(options)) {
+    return {TriangleMesh{}, counts};  // refused by readMeshFile
+  }
   if (scene->mNumMeshes > 0 && instances.empty()) {
     throw InputError(path, "no mesh is placed in the scene graph");
   }
@@ -1224,6 +1301,7 @@ LoadedMesh readMeshFile(const std::string& path, const LoadOptions& options) {
     throw InputError(path, "too many triangles: " + std::to_string(counts.triangles) + " (limit " +
                                std::to_string(options.max_triangles) + ")");
   }
+  if (counts.vertices > vertexLimit(options)) throw tooManyVertices(path, counts.vertices, options);
   if (counts.triangles == 0) {
     throw InputError(path, counts.points_and_lines > 0
                                ? "no triangles in the file (only points and lines)"

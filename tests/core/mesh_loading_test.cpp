@@ -6,6 +6,7 @@
 
 #include <Eigen/Geometry>
 #include <cctype>
+#include <cerrno>
 #include <cstdint>
 #include <cstring>
 #include <filesystem>
@@ -304,13 +305,20 @@ TEST_F(MeshLoadingFileTest, Directory) {
   expectInputError((dir_ / "folder.obj").string(), "is a directory");
 }
 
+// Root reads a mode-000 file anyway, so as root the file is loaded with the effective user
+// nobody; the real and saved user stay root, so seteuid(0) takes the privileges back.
 TEST_F(MeshLoadingFileTest, NoPermission) {
   const std::string path = write("locked.obj", kTetrahedronObj);
   fs::permissions(path, fs::perms::none);
-  if (::geteuid() == 0) {
-    GTEST_SKIP() << "running as root: a mode-000 file is still readable";
+  const bool root = ::geteuid() == 0;
+  constexpr uid_t kNobody = 65534;
+  if (root) {
+    ASSERT_EQ(::seteuid(kNobody), 0) << std::strerror(errno);
   }
   expectInputError(path, "cannot be opened for reading: permission denied");
+  if (root) {
+    ASSERT_EQ(::seteuid(0), 0) << std::strerror(errno);
+  }
 }
 
 TEST_F(MeshLoadingFileTest, EmptyFile) {
@@ -583,6 +591,63 @@ TEST_F(MeshLoadingFileTest, ObjOverTheTriangleLimitIsCountedNotStored) {
   LoadOptions options;
   options.max_triangles = 10;
   expectInputError(write("many.obj", obj), "too many triangles: 1000 (limit 10)", options);
+}
+
+// The vertex list is bounded by the triangle limit too (3 per triangle): beyond it vertices are
+// counted, not stored, so that a file of vertices alone cannot exhaust memory.
+TEST_F(MeshLoadingFileTest, ObjOverTheVertexLimitIsCountedNotStored) {
+  std::string obj;
+  for (int i = 0; i < 1000; ++i)
+    obj += "v " + std::to_string(i) + " " + std::to_string(i * i) + " 0\n";
+  obj += "f 1 2 3\n";
+  LoadOptions options;
+  options.max_triangles = 10;
+  expectInputError(write("cloud.obj", obj), "too many vertices: 1000 (limit 30,", options);
+  options.max_triangles = 334;  // 1002 vertices allowed
+  EXPECT_EQ(loadMesh(write("cloud.obj", obj), options).mesh.triangleCount(), 1);
+}
+
+// OFF counts are checked against the limits before any data line is read.
+TEST_F(MeshLoadingFileTest, OffHeaderOverTheLimitsIsRefusedBeforeTheData) {
+  LoadOptions options;
+  options.max_triangles = 10;
+  expectInputError(write("many_faces.off", "OFF\n4 11 0\n"), "too many faces: 11 faces", options);
+  expectInputError(write("many_vertices.off", "OFF\n31 1 0\n"), "too many vertices: 31 (limit 30,",
+                   options);
+}
+
+// Trailing lines after the last face are never looked at (nor stored).
+TEST_F(MeshLoadingFileTest, OffLinesAfterTheLastFaceAreIgnored) {
+  std::string off = "OFF\n4 4 0\n0 0 0\n1 0 0\n0 1 0\n0 0 1\n3 0 2 1\n3 0 1 3\n3 0 3 2\n3 1 2 3\n";
+  for (int i = 0; i < 1000; ++i) off += "junk that is no face\n";
+  EXPECT_EQ(loadMesh(write("junk.off", off)).mesh.triangleCount(), 4);
+}
+
+// An ASCII STL's facets are counted before assimp parses (and holds) them. A "vertex" keyword
+// is placed across the counter's 1 MiB read boundary: the count must still be exact.
+TEST_F(MeshLoadingFileTest, AsciiStlOverTheTriangleLimitIsRefusedBeforeParsing) {
+  constexpr std::size_t kBoundary = std::size_t{1} << 20;
+  constexpr int kFacets = 12000;
+  std::string stl = "solid strip\n";
+  for (int i = 0; i < kFacets; ++i) {
+    const std::string x0 = std::to_string(i), x1 = std::to_string(i + 1);
+    stl += "facet normal 0 0 1\nouter loop\n";
+    for (const std::string& corner : {x0 + " 0 0", x1 + " 0 0", x0 + " 1 0"}) {
+      if (stl.size() + 3 <= kBoundary && stl.size() + 128 > kBoundary)
+        stl.append(kBoundary - 3 - stl.size(), ' ');  // "vertex" starts 3 bytes before it
+      stl += "vertex " + corner + "\n";
+    }
+    stl += "endloop\nendfacet\n";
+  }
+  stl += "endsolid strip\n";
+  ASSERT_GT(stl.size(), kBoundary);
+  ASSERT_EQ(stl.compare(kBoundary - 3, 6, "vertex"), 0);
+  LoadOptions options;
+  options.max_triangles = kFacets - 1;
+  const std::string path = write("strip.stl", stl);
+  expectInputError(path, "too many triangles: 12000 (limit 11999)", options);
+  options.max_triangles = kFacets;
+  EXPECT_EQ(readMeshFile(path, options).mesh.triangleCount(), kFacets);
 }
 
 TEST_F(MeshLoadingFileTest, ObjExtentOutOfRange) {

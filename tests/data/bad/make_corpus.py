@@ -130,6 +130,8 @@ write("empty.stl", b"")
 box = box_stl()
 write("truncated.stl", box[:84 + 50 * 5 + 17])  # cut inside the sixth facet
 write("stl_count_too_high.stl", box[:80] + struct.pack("<I", 100) + box[84:])
+# The largest count a header holds: refused from the file size alone, nothing allocated.
+write("stl_count_4_billion.stl", box[:80] + struct.pack("<I", 0xFFFFFFFF) + box[84:])
 write("stl_solid_header_count_lies.stl",
       b"solid box exported by a tool".ljust(80, b" ") + struct.pack("<I", 100) + box[84:])
 write("stl_shorter_than_header.stl", box[:50])
