@@ -4,7 +4,10 @@
 
 #include <cmath>
 #include <limits>
+#include <memory>
+#include <new>
 #include <stdexcept>
+#include <string>
 #include <vector>
 
 namespace dk {
@@ -56,6 +59,17 @@ struct PointQueryState {
 };
 
 constexpr double kTieDistance = 1e-12;
+
+// Embree reports failures, out of memory above all, through the device's error code instead of
+// throwing: a scene whose build failed crashes the first query (regression: the 4-million-
+// triangle sphere with 1 GB of address space, SurfaceQueryTest.OutOfMemoryIsBadAlloc).
+void checkEmbree(RTCDevice device, const char* doing) {
+  const RTCError error = rtcGetDeviceError(device);
+  if (error == RTC_ERROR_NONE) return;
+  if (error == RTC_ERROR_OUT_OF_MEMORY) throw std::bad_alloc();
+  throw std::runtime_error(std::string("SurfaceQuery: Embree failed ") + doing + " (error " +
+                           std::to_string(static_cast<int>(error)) + ")");
+}
 
 bool closestPointCallback(RTCPointQueryFunctionArguments* args) {
   auto* state = static_cast<PointQueryState*>(args->userPtr);
@@ -109,23 +123,32 @@ SurfaceQuery::SurfaceQuery(const TriangleMesh& mesh) : impl_(std::make_unique<Im
   // One thread for the build keeps the BVH (and so the tie order of queries) reproducible and
   // avoids competing with the caller's own OpenMP threads.
   impl_->device = rtcNewDevice("threads=1,verbose=0");
-  if (!impl_->device) throw std::runtime_error("SurfaceQuery: cannot create an Embree device");
-  impl_->scene = rtcNewScene(impl_->device);
+  if (!impl_->device) {
+    checkEmbree(nullptr, "to create a device");  // the error of this thread
+    throw std::runtime_error("SurfaceQuery: cannot create an Embree device");
+  }
+  RTCDevice device = impl_->device;
+  impl_->scene = rtcNewScene(device);
+  checkEmbree(device, "to create a scene");
   rtcSetSceneBuildQuality(impl_->scene, RTC_BUILD_QUALITY_HIGH);
-  RTCGeometry geometry = rtcNewGeometry(impl_->device, RTC_GEOMETRY_TYPE_TRIANGLE);
-  auto* vertices = static_cast<float*>(rtcSetNewGeometryBuffer(
-      geometry, RTC_BUFFER_TYPE_VERTEX, 0, RTC_FORMAT_FLOAT3, 3 * sizeof(float),
-      mesh.vertexCount()));
+  const std::unique_ptr<RTCGeometryTy, void (*)(RTCGeometry)> geometry(
+      rtcNewGeometry(device, RTC_GEOMETRY_TYPE_TRIANGLE), &rtcReleaseGeometry);
+  checkEmbree(device, "to create a geometry");
+  auto* vertices = static_cast<float*>(
+      rtcSetNewGeometryBuffer(geometry.get(), RTC_BUFFER_TYPE_VERTEX, 0, RTC_FORMAT_FLOAT3,
+                              3 * sizeof(float), mesh.vertexCount()));
+  checkEmbree(device, "to allocate the vertices");
   for (int v = 0; v < mesh.vertexCount(); ++v)
     for (int k = 0; k < 3; ++k) vertices[3 * v + k] = static_cast<float>(mesh.vertices(v, k));
   auto* indices = static_cast<unsigned*>(rtcSetNewGeometryBuffer(
-      geometry, RTC_BUFFER_TYPE_INDEX, 0, RTC_FORMAT_UINT3, 3 * sizeof(unsigned), nt));
+      geometry.get(), RTC_BUFFER_TYPE_INDEX, 0, RTC_FORMAT_UINT3, 3 * sizeof(unsigned), nt));
+  checkEmbree(device, "to allocate the triangles");
   for (int t = 0; t < nt; ++t)
     for (int k = 0; k < 3; ++k) indices[3 * t + k] = static_cast<unsigned>(mesh.triangles(t, k));
-  rtcCommitGeometry(geometry);
-  rtcAttachGeometry(impl_->scene, geometry);
-  rtcReleaseGeometry(geometry);
+  rtcCommitGeometry(geometry.get());
+  rtcAttachGeometry(impl_->scene, geometry.get());
   rtcCommitScene(impl_->scene);
+  checkEmbree(device, "to build the BVH");
 }
 
 SurfaceQuery::~SurfaceQuery() = default;
