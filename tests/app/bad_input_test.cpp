@@ -57,6 +57,7 @@ const CorpusCase kCorpusCases[] = {
     {"empty.stl", kExitBadInput, "empty file"},
     {"truncated.stl", kExitBadInput, "binary STL header claims 12 triangles but the file holds 5"},
     {"stl_count_too_high.stl", kExitBadInput, "claims 100 triangles but the file holds 12"},
+    {"stl_count_4_billion.stl", kExitBadInput, "claims 4294967295 triangles but the file holds 12"},
     {"stl_solid_header_count_lies.stl", kExitBadInput,
      "claims 100 triangles but the file holds 12"},
     {"stl_shorter_than_header.stl", kExitBadInput, "shorter than the 84-byte header"},
@@ -314,11 +315,41 @@ TEST_F(BadInputTest, MissingFile) {
   expectRefused(analyze(files_ / "missing.stl"), files_ / "missing.stl", "file not found");
 }
 
+// Root reads a mode-000 file anyway, so as root the binary runs as nobody: setpriv drops the
+// privileges in the child, before dkgrasp starts.
 TEST_F(BadInputTest, NoReadPermission) {
   const fs::path mesh = copyOf("été cube 3.obj", "locked.obj");
   fs::permissions(mesh, fs::perms::none);
-  if (::geteuid() == 0) GTEST_SKIP() << "running as root: a mode-000 file is still readable";
-  expectRefused(analyze(mesh), mesh, "cannot be opened for reading: permission denied");
+  std::vector<std::string> command{DKGRASP_BINARY, "analyze", mesh.string(), "-o", dir_.string(),
+                                   "--level",      "2"};
+  if (::geteuid() == 0) {
+    command.insert(command.begin(),
+                   {"setpriv", "--reuid=nobody", "--regid=nogroup", "--clear-groups", "--"});
+  }
+  expectRefused(run(command), mesh, "cannot be opened for reading: permission denied");
+}
+
+// A binary STL whose header claims 4294967295 triangles and whose size says the same (a
+// sparse 214 GB file): refused from the header alone, with the default limit and with the
+// largest. The binary runs with 1 GB of address space, so that allocating for the claimed
+// triangles (48 GB of indices) would fail with exit 1 (except under ASan: see kSanitizedBuild).
+TEST_F(BadInputTest, BinaryStlClaimingFourBillionTrianglesIsRefusedBeforeAllocating) {
+  constexpr std::uint32_t kClaimed = 0xFFFFFFFFu;
+  const fs::path mesh = files_ / "four_billion.stl";
+  {
+    std::ofstream out(mesh, std::ios::binary);
+    const char header[80] = "dkgrasp test: a header that claims 4294967295 triangles";
+    out.write(header, sizeof header);
+    out.write(reinterpret_cast<const char*>(&kClaimed), sizeof kClaimed);
+  }
+  fs::resize_file(mesh, 84u + 50u * std::uintmax_t{kClaimed});  // a hole: no disk used
+  for (const std::string limit : {"20000000", "2147483647"}) {
+    std::vector<std::string> command{DKGRASP_BINARY, "analyze",         mesh.string(), "-o",
+                                     dir_.string(),  "--max-triangles", limit};
+    if (!test::kSanitizedBuild)
+      command.insert(command.begin(), {"prlimit", "--as=1073741824", "--"});
+    expectRefused(run(command), mesh, "too many triangles: 4294967295 (limit " + limit + ")");
+  }
 }
 
 TEST_F(BadInputTest, ErrorWithoutOutputFolderWritesNothingInTheWorkingDirectory) {
@@ -467,6 +498,32 @@ TEST_F(BadInputLargeTest, TwoMillionTrianglesAreRefusedAboveTheLimitAndLoadedBel
   ASSERT_TRUE(analysis.contains("input"));
   EXPECT_EQ(analysis["input"]["triangles"], static_cast<int>(kTriangles));
   EXPECT_EQ(analysis["input"]["watertight"], true);
+}
+
+// Out of memory is a fault, not bad input: exit 1 with one line, nothing written, no crash. The
+// address space is limited to what the binary needs to start (found by trying `--version`)
+// plus 64 MB, far less than the 2M-triangle analysis needs. (Where exactly it runs out depends
+// on the machine; SurfaceQueryTest.OutOfMemoryIsBadAlloc pins the Embree case that crashed.)
+TEST_F(BadInputLargeTest, OutOfMemoryIsExitOneWithOneLineAndNoFiles) {
+  if (test::kSanitizedBuild)
+    GTEST_SKIP() << "AddressSanitizer cannot run under an address-space limit";
+  long start_mb = 0;
+  for (long mb = 256; mb <= 4096 && start_mb == 0; mb += 64) {
+    const Outcome r =
+        run({"prlimit", "--as=" + std::to_string(mb << 20), "--", DKGRASP_BINARY, "--version"});
+    if (r.code() == 0) start_mb = mb;
+  }
+  ASSERT_GT(start_mb, 0) << "dkgrasp --version does not start with 4 GB of address space";
+  const fs::path mesh = writeSphere();
+  const Outcome r =
+      run({"prlimit", "--as=" + std::to_string((start_mb + 64) << 20), "--", DKGRASP_BINARY,
+           "analyze", mesh.string(), "-o", dir_.string(), "--level", "2"});
+  expectNoCrash(r);
+  EXPECT_EQ(r.code(), kExitInternal) << r.err;
+  EXPECT_EQ(r.err, "dkgrasp: out of memory\n");  // the stage that ran out is not the file's fault
+  EXPECT_EQ(r.out, "");
+  EXPECT_FALSE(fs::exists(dir_)) << "the output folder was created";
+  EXPECT_TRUE(fs::is_empty(parent_)) << "a file was written beside it";
 }
 
 }  // namespace

@@ -18,6 +18,9 @@ namespace dk::test {
 
 namespace fs = std::filesystem;
 
+// A sanitized build (scripts/sanitize.sh) runs several times slower; a hang still fails.
+constexpr const char* kTimeoutSeconds = kSanitizedBuild ? "300" : "60";
+
 bool BinaryRun::exited() const { return status >= 0 && WIFEXITED(status); }
 
 int BinaryRun::code() const { return exited() ? WEXITSTATUS(status) : -1; }
@@ -28,7 +31,7 @@ BinaryRun runUnderTimeout(const std::vector<std::string>& command, const std::st
                           const std::string& capture_dir) {
   const std::string out_path = capture_dir + "/stdout.txt";
   const std::string err_path = capture_dir + "/stderr.txt";
-  std::vector<std::string> argv_strings = {"timeout", "-k", "5", "60"};
+  std::vector<std::string> argv_strings = {"timeout", "-k", "5", kTimeoutSeconds};
   argv_strings.insert(argv_strings.end(), command.begin(), command.end());
   std::vector<char*> argv;
   for (std::string& a : argv_strings) argv.push_back(a.data());

@@ -7,6 +7,20 @@
 
 namespace dk::test {
 
+/// True in an AddressSanitizer build (scripts/sanitize.sh): slower, and it cannot run under an
+/// address-space limit (its shadow memory reserves terabytes).
+#if defined(__SANITIZE_ADDRESS__)
+inline constexpr bool kSanitizedBuild = true;
+#elif defined(__has_feature)
+#if __has_feature(address_sanitizer)
+inline constexpr bool kSanitizedBuild = true;
+#else
+inline constexpr bool kSanitizedBuild = false;
+#endif
+#else
+inline constexpr bool kSanitizedBuild = false;
+#endif
+
 /// What a child process did: its wait status and everything it printed.
 struct BinaryRun {
   int status = -1;  ///< as waitpid reports it; -1 when the process could not be started
@@ -22,10 +36,10 @@ struct BinaryRun {
 };
 
 /// Runs `command` (a program found on PATH or by its path, then its arguments) under
-/// `timeout -k 5 60`, so that a hang fails (exit 124) instead of blocking, in `cwd` (empty:
-/// this process's), with stdin from /dev/null and OMP_NUM_THREADS=1. stdout and stderr are
-/// captured through files in `capture_dir`, which must exist and should not be the folder
-/// under test (the files are removed afterwards).
+/// `timeout -k 5 60` (300 in a sanitized build), so that a hang fails (exit 124) instead of
+/// blocking, in `cwd` (empty: this process's), with stdin from /dev/null and
+/// OMP_NUM_THREADS=1. stdout and stderr are captured through files in `capture_dir`, which
+/// must exist and should not be the folder under test (the files are removed afterwards).
 BinaryRun runUnderTimeout(const std::vector<std::string>& command, const std::string& cwd,
                           const std::string& capture_dir);
 
