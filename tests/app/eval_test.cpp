@@ -21,12 +21,7 @@
 #include "core/mesh_topology.h"
 #include "core/normalization.h"
 #include "core/pair_epsilon.h"
-
-namespace dk::test {
-// Defined in cli_errors_test.cpp (tests/app has no shared header).
-int runUnderTimeout(const std::vector<std::string>& command, const std::string& cwd,
-                    const std::string& capture_dir, std::string& out, std::string& err);
-}  // namespace dk::test
+#include "tests/app/run_binary.h"
 
 namespace dk {
 namespace {

@@ -13,12 +13,7 @@
 
 #include "app/contact_pairs_file.h"
 #include "core/errors.h"
-
-namespace dk::test {
-// Defined in cli_errors_test.cpp (tests/app has no shared header).
-int runUnderTimeout(const std::vector<std::string>& command, const std::string& cwd,
-                    const std::string& capture_dir, std::string& out, std::string& err);
-}  // namespace dk::test
+#include "tests/app/run_binary.h"
 
 namespace dk {
 namespace {

@@ -75,4 +75,12 @@ BinaryRun runUnderTimeout(const std::vector<std::string>& command, const std::st
   return run;
 }
 
+int runUnderTimeout(const std::vector<std::string>& command, const std::string& cwd,
+                    const std::string& capture_dir, std::string& out, std::string& err) {
+  BinaryRun run = runUnderTimeout(command, cwd, capture_dir);
+  out = std::move(run.out);
+  err = std::move(run.err);
+  return run.status;
+}
+
 }  // namespace dk::test

@@ -43,4 +43,8 @@ struct BinaryRun {
 BinaryRun runUnderTimeout(const std::vector<std::string>& command, const std::string& cwd,
                           const std::string& capture_dir);
 
+/// The same, for callers that keep the output apart: returns the wait status.
+int runUnderTimeout(const std::vector<std::string>& command, const std::string& cwd,
+                    const std::string& capture_dir, std::string& out, std::string& err);
+
 }  // namespace dk::test

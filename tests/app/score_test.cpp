@@ -18,12 +18,7 @@
 #include "app/contact_pairs_file.h"
 #include "core/errors.h"
 #include "core/mesh_loading.h"
-
-namespace dk::test {
-// Defined in cli_errors_test.cpp (tests/app has no shared header).
-int runUnderTimeout(const std::vector<std::string>& command, const std::string& cwd,
-                    const std::string& capture_dir, std::string& out, std::string& err);
-}  // namespace dk::test
+#include "tests/app/run_binary.h"
 
 namespace dk {
 namespace {
@@ -250,8 +245,8 @@ INSTANTIATE_TEST_SUITE_P(
                  "line 1: not valid JSON (at '1e999')"},
         BadPairs{"scalar.json", "{\"pairs\": [\n 7\n]}", "line 2: pair 1 must be an object"},
         BadPairs{"nopairs.json", "{\"p\": [1, 2, 3]}", "no \"pairs\" array"}),
-    [](const auto& info) {
-      std::string n = info.param.name;
+    [](const auto& test_info) {
+      std::string n = test_info.param.name;
       std::replace(n.begin(), n.end(), '.', '_');
       return n;
     });

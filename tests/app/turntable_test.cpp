@@ -22,11 +22,7 @@
 #include "app/turntable_layers.h"
 #include "core/errors.h"
 #include "render/video_encoding.h"
-
-namespace dk::test {
-int runUnderTimeout(const std::vector<std::string>& command, const std::string& cwd,
-                    const std::string& capture_dir, std::string& out, std::string& err);
-}  // namespace dk::test
+#include "tests/app/run_binary.h"
 
 namespace dk {
 namespace {
