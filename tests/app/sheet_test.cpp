@@ -21,6 +21,7 @@
 #include "app/run_command.h"
 #include "core/errors.h"
 #include "render/colormaps.h"
+#include "tests/app/sphere_obj.h"
 
 namespace dk {
 namespace {
@@ -84,31 +85,7 @@ FigureRenderer& figureRenderer() {
 
 // A latitude-longitude sphere of radius 1 (a mesh unrelated to TI's grid), as an OBJ file.
 std::string writeSphereObj() {
-  const fs::path path = fs::temp_directory_path() /
-                        ("dkgrasp_sheet_test_sphere_" + std::to_string(::getpid()) + ".obj");
-  std::ofstream out(path);
-  out.precision(17);
-  constexpr int kRings = 48, kSegments = 96;
-  constexpr double kPi = 3.14159265358979323846;
-  out << "v 0 0 1\n";
-  for (int i = 1; i < kRings; ++i)
-    for (int j = 0; j < kSegments; ++j) {
-      const double theta = kPi * i / kRings, phi = 2 * kPi * j / kSegments;
-      out << "v " << std::sin(theta) * std::cos(phi) << " " << std::sin(theta) * std::sin(phi)
-          << " " << std::cos(theta) << "\n";
-    }
-  out << "v 0 0 -1\n";
-  auto ring = [](int i, int j) { return 2 + (i - 1) * kSegments + (j % kSegments); };
-  const int south = 2 + (kRings - 1) * kSegments;
-  for (int j = 0; j < kSegments; ++j) out << "f 1 " << ring(1, j) << " " << ring(1, j + 1) << "\n";
-  for (int i = 1; i + 1 < kRings; ++i)
-    for (int j = 0; j < kSegments; ++j) {
-      out << "f " << ring(i, j) << " " << ring(i + 1, j) << " " << ring(i + 1, j + 1) << "\n";
-      out << "f " << ring(i, j) << " " << ring(i + 1, j + 1) << " " << ring(i, j + 1) << "\n";
-    }
-  for (int j = 0; j < kSegments; ++j)
-    out << "f " << ring(kRings - 1, j) << " " << south << " " << ring(kRings - 1, j + 1) << "\n";
-  return path.string();
+  return test::writeUvSphereObj("dkgrasp_sheet_test_sphere", 48, 96).string();
 }
 
 // ---- Pixel facts.

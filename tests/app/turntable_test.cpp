@@ -23,6 +23,7 @@
 #include "core/errors.h"
 #include "render/video_encoding.h"
 #include "tests/app/run_binary.h"
+#include "tests/app/sphere_obj.h"
 
 namespace dk {
 namespace {
@@ -271,32 +272,7 @@ TEST(Turntable, TheLightRidesWithTheCamera) {
   // everywhere: its brightest spot sits at the same place on its disc in every frame (near the
   // middle: the headlight; a little towards the view-fixed fill light). A light fixed in the
   // world would move across it as the camera turns.
-  const fs::path mesh = fs::temp_directory_path() /
-                        ("dkgrasp_turntable_test_sphere_" + std::to_string(::getpid()) + ".obj");
-  {
-    std::ofstream out(mesh);
-    constexpr int kRings = 32, kSegments = 64;
-    constexpr double kPi = 3.14159265358979323846;
-    out << "v 0 0 1\n";
-    for (int i = 1; i < kRings; ++i)
-      for (int j = 0; j < kSegments; ++j) {
-        const double theta = kPi * i / kRings, phi = 2 * kPi * j / kSegments;
-        out << "v " << std::sin(theta) * std::cos(phi) << " " << std::sin(theta) * std::sin(phi)
-            << " " << std::cos(theta) << "\n";
-      }
-    out << "v 0 0 -1\n";
-    auto ring = [](int i, int j) { return 2 + (i - 1) * kSegments + (j % kSegments); };
-    const int south = 2 + (kRings - 1) * kSegments;
-    for (int j = 0; j < kSegments; ++j)
-      out << "f 1 " << ring(1, j) << " " << ring(1, j + 1) << "\n";
-    for (int i = 1; i + 1 < kRings; ++i)
-      for (int j = 0; j < kSegments; ++j) {
-        out << "f " << ring(i, j) << " " << ring(i + 1, j) << " " << ring(i + 1, j + 1) << "\n";
-        out << "f " << ring(i, j) << " " << ring(i + 1, j + 1) << " " << ring(i, j + 1) << "\n";
-      }
-    for (int j = 0; j < kSegments; ++j)
-      out << "f " << ring(kRings - 1, j) << " " << south << " " << ring(kRings - 1, j + 1) << "\n";
-  }
+  const fs::path mesh = test::writeUvSphereObj("dkgrasp_turntable_test_sphere", 32, 64);
   AnalysisOptions ao;
   ao.mesh_path = mesh.string();
   ao.model.level = 2;
