@@ -329,6 +329,22 @@ TEST_F(BadInputTest, NoReadPermission) {
   expectRefused(run(command), mesh, "cannot be opened for reading: permission denied");
 }
 
+// A write that fails half-way (a 1000-byte file-size limit stands in for a full disk; SIGXFSZ
+// is ignored, so the write returns EFBIG): exit 5, one line naming the file, and no file in
+// the output folder, not even the temporary one.
+TEST_F(BadInputTest, WriteFailureLeavesNoPartialFile) {
+  const fs::path mesh = kCorpus / "open_box.obj";
+  const Outcome r =
+      run({"sh", "-c", "trap '' XFSZ; exec prlimit --fsize=1000 -- \"$0\" \"$@\"", DKGRASP_BINARY,
+           "analyze", mesh.string(), "-o", dir_.string(), "--level", "2"});
+  expectNoCrash(r);
+  EXPECT_EQ(r.code(), kExitOutput) << r.err;
+  EXPECT_EQ(r.errLines(), 1) << r.err;
+  EXPECT_NE(r.err.find("analysis.json"), std::string::npos) << r.err;
+  EXPECT_EQ(r.out, "");
+  EXPECT_TRUE(!fs::exists(dir_) || fs::is_empty(dir_)) << "a partial file was left";
+}
+
 // A binary STL whose header claims 4294967295 triangles and whose size says the same (a
 // sparse 214 GB file): refused from the header alone, with the default limit and with the
 // largest. The binary runs with 1 GB of address space, so that allocating for the claimed
@@ -482,7 +498,7 @@ TEST_F(BadInputLargeTest, TwoMillionTrianglesAreRefusedAboveTheLimitAndLoadedBel
   const double seconds =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   std::cout << "[          ] loadMesh of 2,000,000 triangles: " << seconds << " s\n";
-  EXPECT_LT(seconds, 10.0);
+  EXPECT_LT(seconds, test::kSanitizedBuild ? 60.0 : 10.0);  // ASan: some 5 times slower
   EXPECT_EQ(loaded.mesh.triangleCount(), static_cast<int>(kTriangles));
   EXPECT_EQ(loaded.mesh.vertexCount(), kSlices * (kStacks - 1) + 2);
   EXPECT_EQ(loaded.report.file_vertices, 3 * static_cast<int>(kTriangles));
