@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # Installs the Debian 12 packages dkgrasp needs, and nothing when they are all present.
-# Usage: scripts/setup.sh   (as root, or with sudo available)
+# Usage: scripts/setup.sh [fuzz]   (as root, or with sudo available); `fuzz` adds what
+# scripts/fuzz.sh needs (clang with libFuzzer and OpenMP), which the default build does not.
 set -euo pipefail
 
 packages=(
@@ -13,6 +14,9 @@ packages=(
   libopencv-core-dev libopencv-imgproc-dev libopencv-imgcodecs-dev libopencv-videoio-dev
   libwebp-dev libfreetype-dev fonts-dejavu-core
 )
+if [ "${1:-}" = fuzz ]; then
+  packages+=(clang-14 libclang-rt-14-dev libomp-14-dev)
+fi
 
 missing=()
 for p in "${packages[@]}"; do
