@@ -1237,10 +1237,11 @@ std::pair<TriangleMesh, SceneCounts> readWithAssimp(const std::string& path,
     throw InputError(path, "cannot be read as a mesh: " + oneLine(e.what(), path));
   }
   if (scene == nullptr) {
-    // assimp catches std::bad_alloc and reports its what() as a read error: out of memory is
-    // not bad input (exit 1, not 3).
+    // assimp catches std::bad_alloc and reports its what() as the error: out of memory is not
+    // bad input (exit 1, not 3). The whole message must match: assimp's messages quote the
+    // file (regression: stl_solid_named_bad_alloc.stl, found by the fuzzer, was "out of memory").
     const std::string error = importer.GetErrorString();
-    if (error.find("bad_alloc") != std::string::npos) throw std::bad_alloc();
+    if (error == std::bad_alloc().what()) throw std::bad_alloc();
     throw InputError(path, "cannot be read as a mesh: " + oneLine(error, path));
   }
 

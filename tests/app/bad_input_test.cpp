@@ -58,6 +58,7 @@ const CorpusCase kCorpusCases[] = {
     {"truncated.stl", kExitBadInput, "binary STL header claims 12 triangles but the file holds 5"},
     {"stl_count_too_high.stl", kExitBadInput, "claims 100 triangles but the file holds 12"},
     {"stl_count_4_billion.stl", kExitBadInput, "claims 4294967295 triangles but the file holds 12"},
+    {"stl_solid_named_bad_alloc.stl", kExitBadInput, "The mesh bad_alloc contains no vertices"},
     {"stl_solid_header_count_lies.stl", kExitBadInput,
      "claims 100 triangles but the file holds 12"},
     {"stl_shorter_than_header.stl", kExitBadInput, "shorter than the 84-byte header"},

@@ -132,6 +132,9 @@ write("truncated.stl", box[:84 + 50 * 5 + 17])  # cut inside the sixth facet
 write("stl_count_too_high.stl", box[:80] + struct.pack("<I", 100) + box[84:])
 # The largest count a header holds: refused from the file size alone, nothing allocated.
 write("stl_count_4_billion.stl", box[:80] + struct.pack("<I", 0xFFFFFFFF) + box[84:])
+# Found by the fuzzer: assimp's message quotes the solid's name, and a loader that took any
+# message mentioning "bad_alloc" for out of memory said so (exit 1) for this 36-byte file.
+write("stl_solid_named_bad_alloc.stl", "solid bad_alloc\nendsolid bad_alloc\n")
 write("stl_solid_header_count_lies.stl",
       b"solid box exported by a tool".ljust(80, b" ") + struct.pack("<I", 100) + box[84:])
 write("stl_shorter_than_header.stl", box[:50])
