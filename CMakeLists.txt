@@ -11,6 +11,7 @@ endif()
 option(DKGRASP_BUILD_TESTS "Build the unit tests" ON)
 option(DKGRASP_BUILD_BENCHMARKS "Build the benchmarks" ON)
 option(DKGRASP_SANITIZE "Build everything with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(DKGRASP_BUILD_FUZZERS "Build the libFuzzer targets in fuzz/ (clang only; scripts/fuzz.sh)" OFF)
 
 list(APPEND CMAKE_MODULE_PATH ${CMAKE_CURRENT_SOURCE_DIR}/cmake)
 include(Warnings)  # defines dkgrasp_warnings (interface target every target links)
@@ -18,6 +19,13 @@ include(Warnings)  # defines dkgrasp_warnings (interface target every target lin
 if(DKGRASP_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
   add_link_options(-fsanitize=address,undefined)
+endif()
+if(DKGRASP_BUILD_FUZZERS)
+  if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
+    message(FATAL_ERROR "DKGRASP_BUILD_FUZZERS needs -DCMAKE_CXX_COMPILER=clang++")
+  endif()
+  # Coverage for libFuzzer in every project target; the fuzzers link -fsanitize=fuzzer.
+  add_compile_options(-fsanitize=fuzzer-no-link)
 endif()
 
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
@@ -27,11 +35,13 @@ find_package(nlohmann_json 3.11 REQUIRED)
 find_package(CLI11 2.1 REQUIRED)
 find_package(OpenMP REQUIRED)
 find_package(nanoflann 1.4 REQUIRED)
+find_package(Qhull 8.0 REQUIRED)  # Debian's libqhull-dev: the hull behind the grasp ε
 find_package(PkgConfig REQUIRED)
 
 add_subdirectory(core)
 add_subdirectory(render)
 add_subdirectory(app)
+add_subdirectory(tools)  # nothing built by default
 
 if(DKGRASP_BUILD_TESTS)
   enable_testing()
@@ -41,4 +51,7 @@ endif()
 if(DKGRASP_BUILD_BENCHMARKS)
   find_package(benchmark REQUIRED)
   add_subdirectory(bench)
+endif()
+if(DKGRASP_BUILD_FUZZERS)
+  add_subdirectory(fuzz)
 endif()

@@ -9,9 +9,15 @@
 #include <string_view>
 
 #include "app/analyze_command.h"
+#include "app/batch_command.h"
+#include "app/eval_command.h"
+#include "app/ground_truth_command.h"
 #include "app/output_files.h"
+#include "app/report_command.h"
 #include "app/run_command.h"
+#include "app/score_command.h"
 #include "app/sheet_command.h"
+#include "app/turntable_command.h"
 #include "core/errors.h"
 
 namespace dk {
@@ -25,6 +31,12 @@ int runCli(int argc, char** argv) {
   addAnalyzeCommand(app, run);
   addSheetCommand(app, run);
   addRunCommand(app, run);
+  addReportCommand(app, run);
+  addBatchCommand(app, run);
+  addScoreCommand(app, run);
+  addTurntableCommand(app, run);
+  addEvalCommand(app, run);
+  addGroundTruthCommand(app, run);
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {

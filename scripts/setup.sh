@@ -1,18 +1,24 @@
 #!/usr/bin/env bash
 # Installs the Debian 12 packages dkgrasp needs, and nothing when they are all present.
-# Usage: scripts/setup.sh   (as root, or with sudo available)
+# Usage: scripts/setup.sh [fuzz]   (as root, or with sudo available); `fuzz` adds what
+# scripts/fuzz.sh needs (clang with libFuzzer and OpenMP), which the default build does not.
 set -euo pipefail
 
 packages=(
   build-essential cmake pkg-config python3
   libeigen3-dev libassimp-dev libembree-dev libnanoflann-dev
-  nlohmann-json3-dev libcli11-dev googletest libgtest-dev libbenchmark-dev
+  libqhull-dev nlohmann-json3-dev libcli11-dev googletest libgtest-dev libbenchmark-dev
   # Off-screen GL: OSMesa (Mesa <= 25.0) and EGL surfaceless with Mesa's llvmpipe.
   libosmesa6-dev libegl-dev libegl-mesa0 libgl1-mesa-dri
   # Images and video without Qt: libopencv-dev would drag in Qt5 and VTK (~1 GB).
   libopencv-core-dev libopencv-imgproc-dev libopencv-imgcodecs-dev libopencv-videoio-dev
   libwebp-dev libfreetype-dev fonts-dejavu-core
+  # The report pages are tested in a real browser (tests/app/report_browser_test.cpp).
+  chromium
 )
+if [ "${1:-}" = fuzz ]; then
+  packages+=(clang-14 libclang-rt-14-dev libomp-14-dev)
+fi
 
 missing=()
 for p in "${packages[@]}"; do

@@ -25,12 +25,7 @@
 #include "core/errors.h"
 #include "core/mesh_loading.h"
 #include "core/mesh_topology.h"
-
-namespace dk::test {
-// Defined in cli_errors_test.cpp (tests/app has no shared header).
-int runUnderTimeout(const std::vector<std::string>& command, const std::string& cwd,
-                    const std::string& capture_dir, std::string& out, std::string& err);
-}  // namespace dk::test
+#include "tests/app/run_binary.h"
 
 namespace dk {
 namespace {
@@ -62,6 +57,8 @@ const CorpusCase kCorpusCases[] = {
     {"empty.stl", kExitBadInput, "empty file"},
     {"truncated.stl", kExitBadInput, "binary STL header claims 12 triangles but the file holds 5"},
     {"stl_count_too_high.stl", kExitBadInput, "claims 100 triangles but the file holds 12"},
+    {"stl_count_4_billion.stl", kExitBadInput, "claims 4294967295 triangles but the file holds 12"},
+    {"stl_solid_named_bad_alloc.stl", kExitBadInput, "The mesh bad_alloc contains no vertices"},
     {"stl_solid_header_count_lies.stl", kExitBadInput,
      "claims 100 triangles but the file holds 12"},
     {"stl_shorter_than_header.stl", kExitBadInput, "shorter than the 84-byte header"},
@@ -138,15 +135,7 @@ const char* const kLoadingWarnings[] = {
     "orientation:", "components",   "genus",        "ignored",
     "unused vert",  "binary STL",   "split "};
 
-struct Outcome {
-  int status = -1;
-  std::string out;
-  std::string err;
-
-  bool exited() const { return status >= 0 && WIFEXITED(status); }
-  int code() const { return exited() ? WEXITSTATUS(status) : -1; }
-  long errLines() const { return std::count(err.begin(), err.end(), '\n'); }
-};
+using Outcome = test::BinaryRun;
 
 // Each test gets an empty `parent_` in which `dir_` (the -o folder) does not exist yet.
 class BadInputFixture {
@@ -173,10 +162,8 @@ class BadInputFixture {
   }
 
   Outcome run(const std::vector<std::string>& command, const fs::path& cwd = {}) const {
-    Outcome r;
-    r.status = test::runUnderTimeout(command, cwd.empty() ? parent_.string() : cwd.string(),
-                                     capture_.string(), r.out, r.err);
-    return r;
+    return test::runUnderTimeout(command, cwd.empty() ? parent_.string() : cwd.string(),
+                                 capture_.string());
   }
 
   Outcome analyze(const fs::path& mesh, std::vector<std::string> extra = {"--level", "2"}) const {
@@ -329,11 +316,57 @@ TEST_F(BadInputTest, MissingFile) {
   expectRefused(analyze(files_ / "missing.stl"), files_ / "missing.stl", "file not found");
 }
 
+// Root reads a mode-000 file anyway, so as root the binary runs as nobody: setpriv drops the
+// privileges in the child, before dkgrasp starts.
 TEST_F(BadInputTest, NoReadPermission) {
   const fs::path mesh = copyOf("été cube 3.obj", "locked.obj");
   fs::permissions(mesh, fs::perms::none);
-  if (::geteuid() == 0) GTEST_SKIP() << "running as root: a mode-000 file is still readable";
-  expectRefused(analyze(mesh), mesh, "cannot be opened for reading: permission denied");
+  std::vector<std::string> command{DKGRASP_BINARY, "analyze", mesh.string(), "-o", dir_.string(),
+                                   "--level",      "2"};
+  if (::geteuid() == 0) {
+    command.insert(command.begin(),
+                   {"setpriv", "--reuid=nobody", "--regid=nogroup", "--clear-groups", "--"});
+  }
+  expectRefused(run(command), mesh, "cannot be opened for reading: permission denied");
+}
+
+// A write that fails half-way (a 1000-byte file-size limit stands in for a full disk; SIGXFSZ
+// is ignored, so the write returns EFBIG): exit 5, one line naming the file, and no file in
+// the output folder, not even the temporary one.
+TEST_F(BadInputTest, WriteFailureLeavesNoPartialFile) {
+  const fs::path mesh = kCorpus / "open_box.obj";
+  const Outcome r =
+      run({"sh", "-c", "trap '' XFSZ; exec prlimit --fsize=1000 -- \"$0\" \"$@\"", DKGRASP_BINARY,
+           "analyze", mesh.string(), "-o", dir_.string(), "--level", "2"});
+  expectNoCrash(r);
+  EXPECT_EQ(r.code(), kExitOutput) << r.err;
+  EXPECT_EQ(r.errLines(), 1) << r.err;
+  EXPECT_NE(r.err.find("analysis.json"), std::string::npos) << r.err;
+  EXPECT_EQ(r.out, "");
+  EXPECT_TRUE(!fs::exists(dir_) || fs::is_empty(dir_)) << "a partial file was left";
+}
+
+// A binary STL whose header claims 4294967295 triangles and whose size says the same (a
+// sparse 214 GB file): refused from the header alone, with the default limit and with the
+// largest. The binary runs with 1 GB of address space, so that allocating for the claimed
+// triangles (48 GB of indices) would fail with exit 1 (except under ASan: see kSanitizedBuild).
+TEST_F(BadInputTest, BinaryStlClaimingFourBillionTrianglesIsRefusedBeforeAllocating) {
+  constexpr std::uint32_t kClaimed = 0xFFFFFFFFu;
+  const fs::path mesh = files_ / "four_billion.stl";
+  {
+    std::ofstream out(mesh, std::ios::binary);
+    const char header[80] = "dkgrasp test: a header that claims 4294967295 triangles";
+    out.write(header, sizeof header);
+    out.write(reinterpret_cast<const char*>(&kClaimed), sizeof kClaimed);
+  }
+  fs::resize_file(mesh, 84u + 50u * std::uintmax_t{kClaimed});  // a hole: no disk used
+  for (const std::string limit : {"20000000", "2147483647"}) {
+    std::vector<std::string> command{DKGRASP_BINARY, "analyze",         mesh.string(), "-o",
+                                     dir_.string(),  "--max-triangles", limit};
+    if (!test::kSanitizedBuild)
+      command.insert(command.begin(), {"prlimit", "--as=1073741824", "--"});
+    expectRefused(run(command), mesh, "too many triangles: 4294967295 (limit " + limit + ")");
+  }
 }
 
 TEST_F(BadInputTest, ErrorWithoutOutputFolderWritesNothingInTheWorkingDirectory) {
@@ -466,7 +499,7 @@ TEST_F(BadInputLargeTest, TwoMillionTrianglesAreRefusedAboveTheLimitAndLoadedBel
   const double seconds =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   std::cout << "[          ] loadMesh of 2,000,000 triangles: " << seconds << " s\n";
-  EXPECT_LT(seconds, 10.0);
+  EXPECT_LT(seconds, test::kSanitizedBuild ? 60.0 : 10.0);  // ASan: some 5 times slower
   EXPECT_EQ(loaded.mesh.triangleCount(), static_cast<int>(kTriangles));
   EXPECT_EQ(loaded.mesh.vertexCount(), kSlices * (kStacks - 1) + 2);
   EXPECT_EQ(loaded.report.file_vertices, 3 * static_cast<int>(kTriangles));
@@ -482,6 +515,32 @@ TEST_F(BadInputLargeTest, TwoMillionTrianglesAreRefusedAboveTheLimitAndLoadedBel
   ASSERT_TRUE(analysis.contains("input"));
   EXPECT_EQ(analysis["input"]["triangles"], static_cast<int>(kTriangles));
   EXPECT_EQ(analysis["input"]["watertight"], true);
+}
+
+// Out of memory is a fault, not bad input: exit 1 with one line, nothing written, no crash. The
+// address space is limited to what the binary needs to start (found by trying `--version`)
+// plus 64 MB, far less than the 2M-triangle analysis needs. (Where exactly it runs out depends
+// on the machine; SurfaceQueryTest.OutOfMemoryIsBadAlloc pins the Embree case that crashed.)
+TEST_F(BadInputLargeTest, OutOfMemoryIsExitOneWithOneLineAndNoFiles) {
+  if (test::kSanitizedBuild)
+    GTEST_SKIP() << "AddressSanitizer cannot run under an address-space limit";
+  long start_mb = 0;
+  for (long mb = 256; mb <= 4096 && start_mb == 0; mb += 64) {
+    const Outcome r =
+        run({"prlimit", "--as=" + std::to_string(mb << 20), "--", DKGRASP_BINARY, "--version"});
+    if (r.code() == 0) start_mb = mb;
+  }
+  ASSERT_GT(start_mb, 0) << "dkgrasp --version does not start with 4 GB of address space";
+  const fs::path mesh = writeSphere();
+  const Outcome r =
+      run({"prlimit", "--as=" + std::to_string((start_mb + 64) << 20), "--", DKGRASP_BINARY,
+           "analyze", mesh.string(), "-o", dir_.string(), "--level", "2"});
+  expectNoCrash(r);
+  EXPECT_EQ(r.code(), kExitInternal) << r.err;
+  EXPECT_EQ(r.err, "dkgrasp: out of memory\n");  // the stage that ran out is not the file's fault
+  EXPECT_EQ(r.out, "");
+  EXPECT_FALSE(fs::exists(dir_)) << "the output folder was created";
+  EXPECT_TRUE(fs::is_empty(parent_)) << "a file was written beside it";
 }
 
 }  // namespace
