@@ -150,6 +150,41 @@ void keepAgreement(const NodeNeighbors& nb, const Points& before, const Points& 
 
 using NodeTree = nanoflann::KDTreeEigenMatrixAdaptor<Points, 3, nanoflann::metric_L2_Simple>;
 
+// The weighted sums of the surface samples in each generator's cell on S, for a Lloyd step.
+// A sample is owned by the nearest of its 4 nearest generators whose normal agrees with the
+// sample's, so it is never claimed across a thin wall.
+struct CellSums {
+  Points sum;                  ///< per generator, the weighted sum of its samples
+  std::vector<double> weight;  ///< per generator, their total weight (0: an empty cell)
+};
+
+CellSums cellSums(const Points& generators, const Points& generator_normals,
+                  const SurfaceSamples& samples) {
+  const NodeTree tree(3, std::cref(generators), 16);
+  const int m = static_cast<int>(samples.points.rows());
+  std::vector<int> owner(m, -1);
+#pragma omp parallel for schedule(static)
+  for (int k = 0; k < m; ++k) {
+    const double query[3] = {samples.points(k, 0), samples.points(k, 1), samples.points(k, 2)};
+    Eigen::Index index[4];
+    double d2[4];
+    const size_t found = tree.index->knnSearch(query, 4, index, d2);
+    for (size_t r = 0; r < found; ++r)
+      if (generator_normals.row(index[r]).dot(samples.normals.row(k)) > 0.0) {
+        owner[k] = static_cast<int>(index[r]);
+        break;
+      }
+  }
+  CellSums cells{Points::Zero(generators.rows(), 3),
+                 std::vector<double>(generators.rows(), 0.0)};
+  for (int k = 0; k < m; ++k)  // sequential: the sums do not depend on thread timing
+    if (owner[k] >= 0) {
+      cells.sum.row(owner[k]) += samples.weights(k) * samples.points.row(k);
+      cells.weight[owner[k]] += samples.weights(k);
+    }
+  return cells;
+}
+
 // Restricted Lloyd step on S, on TI's primal mesh G: the patch centres (G's vertices) move
 // to the centroids of their cells on S, and each node then sits at the projected centroid of
 // its three patch centres (its triangle of G). Lloyd on the nodes themselves fights TI's
@@ -184,33 +219,12 @@ void lloydStep(const TessellatedSphere& ti, const SurfaceQuery& surface,
     centre.row(p) = held[p] ? mean : surfaceTarget(surface, mean, normal, &closest, nullptr, radius);
     centre_normal.row(p) = normal;
   }
-  const NodeTree tree(3, std::cref(centre), 16);
-  const int m = static_cast<int>(samples.points.rows());
-  std::vector<int> owner(m, -1);
-#pragma omp parallel for schedule(static)
-  for (int k = 0; k < m; ++k) {
-    const double query[3] = {samples.points(k, 0), samples.points(k, 1), samples.points(k, 2)};
-    Eigen::Index index[4];
-    double d2[4];
-    const size_t found = tree.index->knnSearch(query, 4, index, d2);
-    for (size_t r = 0; r < found; ++r)
-      if (centre_normal.row(index[r]).dot(samples.normals.row(k)) > 0.0) {
-        owner[k] = static_cast<int>(index[r]);
-        break;
-      }
-  }
-  Points sum = Points::Zero(v, 3);
-  std::vector<double> weight(v, 0.0);
-  for (int k = 0; k < m; ++k)  // sequential: the sums do not depend on thread timing
-    if (owner[k] >= 0) {
-      sum.row(owner[k]) += samples.weights(k) * samples.points.row(k);
-      weight[owner[k]] += samples.weights(k);
-    }
+  const CellSums cells = cellSums(centre, centre_normal, samples);
 #pragma omp parallel for schedule(static)
   for (int p = 0; p < v; ++p) {
-    if (held[p] || !(weight[p] > 0.0)) continue;
+    if (held[p] || !(cells.weight[p] > 0.0)) continue;
     ClosestPoint closest;
-    const Eigen::Vector3d centroid = sum.row(p).transpose() / weight[p];
+    const Eigen::Vector3d centroid = cells.sum.row(p).transpose() / cells.weight[p];
     const Eigen::Vector3d target =
         surfaceTarget(surface, centroid, centre_normal.row(p).transpose(), &closest, nullptr,
                       (centroid - centre.row(p).transpose()).norm());
@@ -249,29 +263,8 @@ void nodeLloydStep(const NodeNeighbors& nb, const SurfaceQuery& surface,
                    const std::vector<char>& bridging, Points& x, const Points& anchor) {
   const Points normals = nodeNormals(nb, x);
   const std::vector<double> area = nodeAreas(nb, x, o.area_exponent);
-  const NodeTree tree(3, std::cref(x), 16);
-  const int m = static_cast<int>(samples.points.rows());
-  std::vector<int> owner(m, -1);
-#pragma omp parallel for schedule(static)
-  for (int k = 0; k < m; ++k) {
-    const double query[3] = {samples.points(k, 0), samples.points(k, 1), samples.points(k, 2)};
-    Eigen::Index index[4];
-    double d2[4];
-    const size_t found = tree.index->knnSearch(query, 4, index, d2);
-    for (size_t r = 0; r < found; ++r)
-      if (normals.row(index[r]).dot(samples.normals.row(k)) > 0.0) {
-        owner[k] = static_cast<int>(index[r]);
-        break;
-      }
-  }
+  const CellSums cells = cellSums(x, normals, samples);
   const int n = static_cast<int>(x.rows());
-  Points sum = Points::Zero(n, 3);
-  std::vector<double> weight(n, 0.0);
-  for (int k = 0; k < m; ++k)  // sequential: the sums do not depend on thread timing
-    if (owner[k] >= 0) {
-      sum.row(owner[k]) += samples.weights(k) * samples.points.row(k);
-      weight[owner[k]] += samples.weights(k);
-    }
   Points next(n, 3);
 #pragma omp parallel for schedule(static)
   for (int i = 0; i < n; ++i) {
@@ -281,9 +274,11 @@ void nodeLloydStep(const NodeNeighbors& nb, const SurfaceQuery& surface,
       continue;
     }
     ClosestPoint closest;
-    const Eigen::Vector3d centroid = weight[i] > 0.0 ? Eigen::Vector3d(sum.row(i).transpose() / weight[i]) : xi;
+    const bool has_cell = cells.weight[i] > 0.0;
+    const Eigen::Vector3d centroid =
+        has_cell ? Eigen::Vector3d(cells.sum.row(i).transpose() / cells.weight[i]) : xi;
     const Eigen::Vector3d target =
-        weight[i] > 0.0
+        has_cell
             ? surface.closestPoint(centroid, ni, bound(anchor, i, centroid)).point
             : surfaceTarget(surface, xi, ni, &closest, nullptr, bound(anchor, i, xi));
     Eigen::Vector3d lt, ln;
