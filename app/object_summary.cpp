@@ -50,8 +50,8 @@ void readAnalysis(const fs::path& path, ObjectSummary& s) {
     const nlohmann::json& grasps = j.at("grasps");
     if (!grasps.empty()) s.best_quality = grasps.front().at("quality").get<double>();
     const nlohmann::json& fit = j.at("model").at("fit");
-    s.fit_mean = fit.at("mean_distance").get<double>();
-    s.fit_max = fit.at("max_distance").get<double>();
+    s.fit_node_max = fit.at("max_distance").get<double>();
+    s.fit_coverage_max = fit.at("coverage_max_distance").get<double>();
     for (const nlohmann::json& w : j.at("input").at("warnings"))
       s.warnings.push_back(w.get<std::string>());
     s.analysed = true;

@@ -19,8 +19,11 @@ struct ObjectSummary {
   bool analysed = false;                ///< analysis.json was read
   int kernels = 0;                      ///< Direction Kernels
   std::optional<double> best_quality;   ///< F of the best grasp, none without a grasp
-  double fit_mean = 0;                  ///< fit error, mean node-to-surface distance (unit frame)
-  double fit_max = 0;                   ///< fit error, largest (unit frame)
+  /// The fit's two errors (unit frame): the farthest node from the surface (bridging nodes),
+  /// and the farthest point of the surface from the model (parts the model truncates). The
+  /// mean node distance says little: nodes are projected onto the surface.
+  double fit_node_max = 0;
+  double fit_coverage_max = 0;
   std::vector<std::string> warnings;    ///< every warning of the analysis
   std::vector<std::string> files;       ///< of thumb.png, sheet.png, index.html, turntable.mp4,
                                         ///< turntable.webp, analysis.json, model.ply: those present

@@ -70,7 +70,8 @@ std::string bestText(const ObjectSummary& o) {
 }
 
 std::string fitText(const ObjectSummary& o) {
-  return o.analysed ? formatNumber(o.fit_mean, "%.2g") + " / " + formatNumber(o.fit_max, "%.2g")
+  return o.analysed ? formatNumber(o.fit_node_max, "%.2g") + " / " +
+                          formatNumber(o.fit_coverage_max, "%.2g")
                     : "\u2013";
 }
 
@@ -189,11 +190,12 @@ std::string figure(const std::string& file, const std::string& caption) {
 std::string reportIndexHtml(const std::vector<ObjectSummary>& objects, const fs::path& page_dir) {
   std::string page = head("dkgrasp report");
   page += "<h1>dkgrasp report</h1>\n<p class=\"muted\">" + htmlEscape(totals(objects)) +
-          ". Fit error: node-to-surface distance of the model, unit frame (farthest vertex at "
-          "1). Click a picture for the object's page.</p>\n";
+          ". Fit error, unit frame (farthest vertex at 1): the farthest node from the surface "
+          "(nodes bridging a hole or a concavity) / the farthest point of the surface from the "
+          "model (parts it truncates). Click a picture for the object's page.</p>\n";
   page +=
       "<table>\n<thead><tr><th></th><th>object</th><th>result</th><th>kernels</th>"
-      "<th>best F</th><th>fit error<br><span class=\"muted\">mean / max</span></th>"
+      "<th>best F</th><th>fit error<br><span class=\"muted\">node / surface</span></th>"
       "<th>warnings</th><th>files</th></tr></thead>\n<tbody>\n";
   for (const ObjectSummary& o : objects) page += htmlRow(o, page_dir);
   page +=
@@ -203,8 +205,8 @@ std::string reportIndexHtml(const std::vector<ObjectSummary>& objects, const fs:
 
 std::string reportMarkdown(const std::vector<ObjectSummary>& objects, const fs::path& page_dir) {
   std::string page = "# dkgrasp report\n\n" + totals(objects) +
-                     ". Fit error: mean / max node-to-surface distance of the model, unit "
-                     "frame.\n\n| | object | result | kernels | best F | fit error | warnings | "
+                     ". Fit error, unit frame: the farthest node from the surface / the "
+                     "farthest point of the surface from the model.\n\n| | object | result | kernels | best F | fit error | warnings | "
                      "files |\n|---|---|---|---:|---:|---:|---|---|\n";
   for (const ObjectSummary& o : objects) page += markdownRow(o, page_dir);
   return page;
@@ -218,7 +220,8 @@ std::string objectPageHtml(const ObjectSummary& o) {
                        : "<span class=\"error\">" + htmlEscape(resultText(o)) + "</span>");
   if (o.analysed)
     page += " \u00b7 " + count(static_cast<size_t>(o.kernels), "kernel") + " \u00b7 best F " +
-            bestText(o) + " \u00b7 fit error " + fitText(o) + " (mean / max, unit frame)";
+            bestText(o) + " \u00b7 fit error " + fitText(o) +
+            " (farthest node from the surface / surface from the model, unit frame)";
   page += "</p>\n";
   if (!o.warnings.empty()) {
     page += "<ul class=\"warnings\">";

@@ -1,13 +1,19 @@
 // The pieces of the report that need no binary: escaping for pages, folder names, shards.
 #include <gtest/gtest.h>
 
+#include <unistd.h>
+
+#include <filesystem>
+#include <fstream>
 #include <set>
 #include <string>
 #include <vector>
 
 #include "app/manifest.h"
 #include "app/object_names.h"
+#include "app/object_summary.h"
 #include "app/page_escape.h"
+#include "app/report_pages.h"
 #include "core/errors.h"
 
 namespace dk {
@@ -75,6 +81,29 @@ TEST(Manifest, MeshFileNames) {
     EXPECT_TRUE(isMeshFileName(yes)) << yes;
   for (const char* no : {"a.txt", "obj", ".obj", "a.obj.bak", "a.", "README"})
     EXPECT_FALSE(isMeshFileName(no)) << no;
+}
+
+TEST(ReportPages, FitErrorIsTheFarthestNodeAndTheFarthestSurfacePoint) {
+  // The mean node distance is about 1e-17 once nodes are projected onto S; the page shows the
+  // two distances that can be large: nodes off S (bridges) and S off the model (truncation).
+  const std::filesystem::path folder = std::filesystem::temp_directory_path() /
+                                       ("dkgrasp_report_pages_" + std::to_string(getpid())) / "dino";
+  std::filesystem::create_directories(folder);
+  std::ofstream(folder / "analysis.json")
+      << R"({"direction_kernels": [], "grasps": [], "input": {"warnings": []},
+            "model": {"fit": {"mean_distance": 1e-17, "max_distance": 0.0707,
+                              "coverage_max_distance": 0.363}}})";
+  ObjectStatus status;
+  status.mesh = "dino.off";
+  status.ok = true;
+  const ObjectSummary o = summarizeObjectFolder(folder, status);
+  ASSERT_TRUE(o.analysed);
+  const std::string html = reportIndexHtml({o}, folder.parent_path());
+  EXPECT_NE(html.find("0.071 / 0.36"), std::string::npos) << html;
+  EXPECT_NE(reportMarkdown({o}, folder.parent_path()).find("0.071 / 0.36"), std::string::npos);
+  EXPECT_NE(objectPageHtml(o).find("0.071 / 0.36"), std::string::npos);
+  EXPECT_EQ(html.find("1e-17"), std::string::npos);
+  std::filesystem::remove_all(folder.parent_path());
 }
 
 }  // namespace
