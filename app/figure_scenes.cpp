@@ -63,15 +63,6 @@ std::string fileName(const std::string& path) {
   return std::filesystem::path(path).filename().string();
 }
 
-// Subscript digits for WF_j, CC_j.
-std::string subscript(int n) {
-  static const char* const kDigits[] = {"\u2080", "\u2081", "\u2082", "\u2083", "\u2084",
-                                        "\u2085", "\u2086", "\u2087", "\u2088", "\u2089"};
-  std::string s;
-  for (char c : std::to_string(n)) s += kDigits[c - '0'];
-  return s;
-}
-
 // ---- Colours.
 
 Rgb lighten(const Rgb& c, float amount) { return c + amount * (Rgb::Ones() - c); }
@@ -695,6 +686,14 @@ const char* const kNoGrasp = "no grasp: no force-closure pair between two kernel
 }  // namespace
 
 // ---- Public.
+
+std::string subscript(int n) {
+  static const char* const kDigits[] = {"\u2080", "\u2081", "\u2082", "\u2083", "\u2084",
+                                        "\u2085", "\u2086", "\u2087", "\u2088", "\u2089"};
+  std::string s;
+  for (char c : std::to_string(n)) s += kDigits[c - '0'];
+  return s;
+}
 
 ViewAxes viewAxesFor(const std::string& up_axis) {
   std::string name = up_axis;

@@ -28,6 +28,9 @@ struct ViewAxes {
 /// front orthogonal to it. Throws UsageError for any other name.
 ViewAxes viewAxesFor(const std::string& up_axis);
 
+/// n >= 0 in Unicode subscript digits, for captions (WF₃, CC₂).
+std::string subscript(int n);
+
 /// Colours with one meaning in every figure.
 render::Rgb contactColor();    ///< contact spheres P and Q (saturated red)
 render::Rgb foldedColor();     ///< folded TR nodes (magenta)

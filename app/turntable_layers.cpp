@@ -20,14 +20,6 @@ std::string format(const char* pattern, double value) {
   return buffer;
 }
 
-std::string subscript(int n) {
-  static const char* const kDigits[] = {"\u2080", "\u2081", "\u2082", "\u2083", "\u2084",
-                                        "\u2085", "\u2086", "\u2087", "\u2088", "\u2089"};
-  std::string s;
-  for (char c : std::to_string(n)) s += kDigits[c - '0'];
-  return s;
-}
-
 bool colorsObject(TurntableLayerKind kind) {
   return kind == TurntableLayerKind::kKernels || kind == TurntableLayerKind::kConeCurvature ||
          kind == TurntableLayerKind::kFit;
