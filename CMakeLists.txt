@@ -52,6 +52,4 @@ if(DKGRASP_BUILD_BENCHMARKS)
   find_package(benchmark REQUIRED)
   add_subdirectory(bench)
 endif()
-if(DKGRASP_BUILD_FUZZERS)
-  add_subdirectory(fuzz)
-endif()
+add_subdirectory(fuzz)  # the fuzz target: its replay test, and the fuzzer itself on request

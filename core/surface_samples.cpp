@@ -129,7 +129,10 @@ SurfaceSamples EvenSampler::sample(int count) const {
   s.barycentric.resize(rows, 3);
   s.weights.resize(rows);
   long row = 0;
-  for (const auto& [t, k] : picks) {
+  for (const auto& pick : picks) {
+    // Named copies, not a structured binding: the lambda below captures them (clang 14, the
+    // fuzzer's compiler, cannot capture bindings).
+    const int t = pick.first, k = pick.second;
     const Eigen::Vector3d a = mesh.vertices.row(mesh.triangles(t, 0));
     const Eigen::Vector3d b = mesh.vertices.row(mesh.triangles(t, 1));
     const Eigen::Vector3d c = mesh.vertices.row(mesh.triangles(t, 2));

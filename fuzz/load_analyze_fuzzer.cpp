@@ -94,7 +94,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   dk::ImplosionOptions& fit = options.model.implosion;
   fit.coarse_iterations = 15;
   fit.coarse_lloyd_iterations = 3;
-  fit.untangle_rounds = 3;
+  fit.fold_repair.max_rounds = 3;
   fit.samples_per_node = 1;
   fit.min_samples = 300;
   try {
