@@ -279,9 +279,14 @@ cv::Mat FigureRenderer::renderPanel(const Panel& panel, int size) {
 
 std::vector<std::string> sheetHeader(const Analysis& a, bool timings) {
   const FitQuality& q = a.model.fit.quality;
-  char fit[160];
-  std::snprintf(fit, sizeof fit, "fit error mean %.3g, max %.3g (unit) = %.3g input units",
-                q.mean_distance, q.max_distance, a.normalization.lengthToInput(q.max_distance));
+  // The two distances that can be large: nodes off the surface (bridges) and surface off the
+  // model (truncated parts). The mean node distance is about 0: nodes are projected onto S.
+  char fit[200];
+  std::snprintf(fit, sizeof fit,
+                "fit: nodes \u2264 %.3g from the surface, surface \u2264 %.3g from the model "
+                "(unit; %.3g input units)",
+                q.max_distance, q.coverage_max,
+                a.normalization.lengthToInput(std::max(q.max_distance, q.coverage_max)));
   std::vector<std::string> lines;
   std::string counts = std::to_string(a.mesh_input.vertexCount()) + " vertices \u00b7 " +
                        std::to_string(a.mesh_input.triangleCount()) + " triangles \u00b7 level " +

@@ -473,5 +473,18 @@ TEST(SheetPanels, AnAnalysisWithoutGraspsStillDrawsEveryPanel) {
   EXPECT_FALSE(images.sheet.empty());
 }
 
+TEST(SheetHeader, NamesBothFitDistancesNotTheMeanNodeDistance) {
+  // Nodes are projected onto S, so their mean distance is ~1e-17 and says nothing; the header
+  // gives the farthest node from S and the farthest point of S from the model.
+  Analysis a = cubeAnalysis();
+  a.model.fit.quality.max_distance = 0.0707;
+  a.model.fit.quality.coverage_max = 0.363;
+  a.model.fit.quality.mean_distance = 1e-17;
+  const std::string line = sheetHeader(a, false).front();
+  EXPECT_NE(line.find("nodes \u2264 0.0707 from the surface"), std::string::npos) << line;
+  EXPECT_NE(line.find("surface \u2264 0.363 from the model"), std::string::npos) << line;
+  EXPECT_EQ(line.find("1e-17"), std::string::npos) << line;
+}
+
 }  // namespace
 }  // namespace dk
