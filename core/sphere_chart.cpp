@@ -19,6 +19,20 @@ Eigen::Vector3d coneWeights(const Eigen::Vector3d& u, const Eigen::Vector3d& a,
   return {u.dot(db.cross(dc)), u.dot(dc.cross(da)), u.dot(da.cross(db))};
 }
 
+// The barycentric weights of x's projection onto the plane of triangle (a, b, c), clamped to
+// the triangle; the centroid for a degenerate triangle.
+Eigen::Vector3d clampedBarycentric(const Eigen::Vector3d& x, const Eigen::Vector3d& a,
+                                   const Eigen::Vector3d& b, const Eigen::Vector3d& c) {
+  const Eigen::Vector3d n = (b - a).cross(c - a);
+  const double area2 = n.squaredNorm();
+  if (!(area2 > 0.0)) return Eigen::Vector3d::Constant(1.0 / 3.0);
+  const double wa = (c - b).cross(x - b).dot(n) / area2;
+  const double wb = (a - c).cross(x - c).dot(n) / area2;
+  Eigen::Vector3d w = Eigen::Vector3d(wa, wb, 1.0 - wa - wb).cwiseMax(0.0);
+  const double sum = w.sum();
+  return sum > 0.0 ? Eigen::Vector3d(w / sum) : Eigen::Vector3d::Constant(1.0 / 3.0);
+}
+
 }  // namespace
 
 double sphereOrientation(const Eigen::Vector3d& a, const Eigen::Vector3d& b,
@@ -112,6 +126,16 @@ ChartPoint SphereChart::locate(const Eigen::Vector3d& u, int hint) const {
       p = {t, w.cwiseMax(0.0) / w.cwiseMax(0.0).sum()};
     }
   }
+  if (p.triangle >= 0) return p;
+  // No cone holds u: the image does not tile the sphere (a poor parameterisation of a coarse
+  // mesh: fuzzer finding cube_vertex_pulled_far.obj). The nearest image triangle still names a
+  // point of the surface, which the fit's measures then judge.
+  const ClosestPoint nearest = image_->closestPoint(u);
+  p.triangle = nearest.triangle >= 0 ? nearest.triangle : 0;
+  const auto tri = mesh_.triangles.row(p.triangle);
+  p.barycentric = clampedBarycentric(nearest.point, sphere_.row(tri(0)).transpose(),
+                                     sphere_.row(tri(1)).transpose(),
+                                     sphere_.row(tri(2)).transpose());
   return p;
 }
 
@@ -132,18 +156,9 @@ Eigen::Vector3d SphereChart::toSphere(const ChartPoint& p) const {
 
 ChartPoint SphereChart::onTriangle(int triangle, const Eigen::Vector3d& x) const {
   const auto tri = mesh_.triangles.row(triangle);
-  const Eigen::Vector3d a = mesh_.vertices.row(tri(0)), b = mesh_.vertices.row(tri(1)),
-                        c = mesh_.vertices.row(tri(2));
-  const Eigen::Vector3d n = (b - a).cross(c - a);
-  const double area2 = n.squaredNorm();
-  ChartPoint p{triangle, Eigen::Vector3d::Constant(1.0 / 3.0)};
-  if (area2 > 0.0) {
-    const double wa = (c - b).cross(x - b).dot(n) / area2;
-    const double wb = (a - c).cross(x - c).dot(n) / area2;
-    p.barycentric = Eigen::Vector3d(wa, wb, 1.0 - wa - wb).cwiseMax(0.0);
-    p.barycentric /= p.barycentric.sum();
-  }
-  return p;
+  return {triangle, clampedBarycentric(x, mesh_.vertices.row(tri(0)).transpose(),
+                                       mesh_.vertices.row(tri(1)).transpose(),
+                                       mesh_.vertices.row(tri(2)).transpose())};
 }
 
 }  // namespace dk

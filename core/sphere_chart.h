@@ -34,7 +34,9 @@ class SphereChart {
   SphereChart& operator=(SphereChart&&) noexcept;
 
   /// The chart point whose image is the direction `u` (unit). `hint`, if a triangle index,
-  /// starts the walk there (cheap for small moves); else a ray query finds a start.
+  /// starts the walk there (cheap for small moves); else a ray query finds a start. Always a
+  /// triangle of the mesh: where no image triangle's cone holds u (an image that does not
+  /// tile the sphere), the nearest image triangle.
   ChartPoint locate(const Eigen::Vector3d& u, int hint = -1) const;
 
   /// The point of the surface (frame of the mesh).

@@ -112,6 +112,8 @@ const CorpusCase kCorpusCases[] = {
     {"inside_out.obj", kExitOk, "orientation: 12 faces flipped to agree with their neighbours"},
     {"several_components.obj", kExitOk, "3 components"},
     {"open_box.obj", kExitOk, "open surface: 4 boundary edges in 1 loop"},
+    {"cube_vertex_pulled_far.obj", kExitOk,
+     "orientation: 4 faces flipped to agree with their neighbours"},
     {"genus3_plate.obj", kExitOk, "genus 3 (not genus 0: the model may bridge holes)"},
     {"été cube 3.obj", kExitOk, ""},
     {"stl_count_too_low.stl", kExitOk,

@@ -45,6 +45,31 @@ void expectRoundTrips(const TriangleMesh& mesh, const SphereChart& chart, double
   EXPECT_GE(exact, exact_share * count);
 }
 
+TEST(SphereChart, LocatesEveryDirectionEvenWhereTheImageDoesNotTileTheSphere) {
+  // Regression (fuzzer, cube_vertex_pulled_far.obj): a poor parameterisation can leave
+  // directions in no image triangle's cone; locate returned triangle -1 for them, which the
+  // fit then read out of bounds. Here a tetrahedron's image lies in the upper hemisphere.
+  const TriangleMesh tetra = test::makeTetrahedron();
+  Points image = tetra.vertices;
+  image.col(2).array() += 3.0;
+  image.rowwise().normalize();
+  const SphereChart chart(tetra, image);
+  std::mt19937 rng(3);
+  std::normal_distribution<double> g;
+  for (int k = 0; k < 200; ++k) {
+    const Eigen::Vector3d u = Eigen::Vector3d(g(rng), g(rng), g(rng)).normalized();
+    for (const int hint : {-1, k % tetra.triangleCount()}) {
+      const ChartPoint p = chart.locate(u, hint);
+      ASSERT_GE(p.triangle, 0) << "direction " << u.transpose();
+      ASSERT_LT(p.triangle, tetra.triangleCount());
+      EXPECT_TRUE(p.barycentric.allFinite());
+      EXPECT_GE(p.barycentric.minCoeff(), 0.0);
+      EXPECT_NEAR(p.barycentric.sum(), 1.0, 1e-12);
+      EXPECT_TRUE(chart.toSurface(p).allFinite());
+    }
+  }
+}
+
 TEST(SphereChart, SphereMapsToItself) {
   const TriangleMesh sphere = test::makeUvSphere(16, 32);
   Points directions = sphere.vertices;

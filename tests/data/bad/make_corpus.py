@@ -219,6 +219,12 @@ write("inside_out.obj", obj(v, [flip(t) for t in f]))
 write("several_components.obj",
       obj(*merge(cube(), cube(offset=(3, 0, 0)), cube(offset=(0, 3, 0), scale=0.5))))
 write("open_box.obj", obj(v, f[:2] + f[4:]))  # no lid: the z = 1 face is missing
+# Found by the fuzzer: flipped_faces.obj with the corner (1, 1, 1) pulled out to x = 150. The
+# spherical parameterisation of this 8-vertex spike does not tile the sphere, and locating a
+# direction in it found no triangle (index -1, read out of bounds).
+pulled = [(150.0, 1.0, 1.0) if c == (1, 1, 1) else c for c in v]
+write("cube_vertex_pulled_far.obj",
+      obj(pulled, [flip(t) if i in (2, 3, 6, 7) else t for i, t in enumerate(f)]))
 # A 7 x 3 plate, one cell thick, with three square holes: closed, genus 3.
 write("genus3_plate.obj", obj(*voxel_surface(
     [(x, y, 0) for x in range(7) for y in range(3) if not (y == 1 and x in (1, 3, 5))])))
