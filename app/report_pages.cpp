@@ -206,8 +206,9 @@ std::string reportIndexHtml(const std::vector<ObjectSummary>& objects, const fs:
 std::string reportMarkdown(const std::vector<ObjectSummary>& objects, const fs::path& page_dir) {
   std::string page = "# dkgrasp report\n\n" + totals(objects) +
                      ". Fit error, unit frame: the farthest node from the surface / the "
-                     "farthest point of the surface from the model.\n\n| | object | result | kernels | best F | fit error | warnings | "
-                     "files |\n|---|---|---|---:|---:|---:|---|---|\n";
+                     "farthest point of the surface from the model.\n\n"
+                     "| | object | result | kernels | best F | fit error | warnings | files |\n"
+                     "|---|---|---|---:|---:|---:|---|---|\n";
   for (const ObjectSummary& o : objects) page += markdownRow(o, page_dir);
   return page;
 }
