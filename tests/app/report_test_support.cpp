@@ -1,8 +1,6 @@
 #include "tests/app/report_test_support.h"
 
-#include <fcntl.h>
 #include <gtest/gtest.h>
-#include <spawn.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -13,58 +11,13 @@
 #include <iterator>
 #include <regex>
 
-extern char** environ;
+#include "tests/app/run_binary.h"
 
 namespace dk::test {
 
 namespace fs = std::filesystem;
 
 namespace {
-
-struct Spawned {
-  pid_t pid = -1;
-  std::string error;
-};
-
-Spawned spawn(const std::vector<std::string>& argv_strings, const fs::path& scratch,
-              bool own_group) {
-  std::vector<std::string> args = argv_strings;
-  std::vector<char*> argv;
-  for (std::string& a : args) argv.push_back(a.data());
-  argv.push_back(nullptr);
-  std::vector<std::string> env_strings;
-  for (char** e = environ; *e != nullptr; ++e)
-    if (std::strncmp(*e, "OMP_NUM_THREADS=", 16) != 0) env_strings.emplace_back(*e);
-  env_strings.emplace_back("OMP_NUM_THREADS=1");
-  std::vector<char*> envp;
-  for (std::string& e : env_strings) envp.push_back(e.data());
-  envp.push_back(nullptr);
-
-  const std::string out = (scratch / "stdout.txt").string();
-  const std::string err = (scratch / "stderr.txt").string();
-  posix_spawn_file_actions_t actions;
-  posix_spawn_file_actions_init(&actions);
-  posix_spawn_file_actions_addopen(&actions, STDIN_FILENO, "/dev/null", O_RDONLY, 0);
-  posix_spawn_file_actions_addopen(&actions, STDOUT_FILENO, out.c_str(),
-                                   O_WRONLY | O_CREAT | O_TRUNC, 0644);
-  posix_spawn_file_actions_addopen(&actions, STDERR_FILENO, err.c_str(),
-                                   O_WRONLY | O_CREAT | O_TRUNC, 0644);
-  posix_spawnattr_t attributes;
-  posix_spawnattr_init(&attributes);
-  if (own_group) {
-    posix_spawnattr_setflags(&attributes, POSIX_SPAWN_SETPGROUP);
-    posix_spawnattr_setpgroup(&attributes, 0);
-  }
-  Spawned s;
-  const int r = posix_spawnp(&s.pid, argv[0], &actions, &attributes, argv.data(), envp.data());
-  posix_spawn_file_actions_destroy(&actions);
-  posix_spawnattr_destroy(&attributes);
-  if (r != 0) {
-    s.pid = -1;
-    s.error = std::string("posix_spawnp failed: ") + std::strerror(r);
-  }
-  return s;
-}
 
 std::string decodeLink(std::string link) {
   // Entities first (the page escapes & in attributes), then percent-encoding.
@@ -96,12 +49,10 @@ RunResult runProgram(const std::string& program, const std::vector<std::string>&
   std::vector<std::string> argv = {"timeout", "-k", "5", std::to_string(seconds), program};
   argv.insert(argv.end(), args.begin(), args.end());
   RunResult r;
-  const Spawned s = spawn(argv, scratch, false);
-  if (s.pid < 0) {
-    r.err = s.error;
-    return r;
-  }
-  while (::waitpid(s.pid, &r.status, 0) < 0 && errno == EINTR) {
+  const pid_t pid = spawnCaptured(argv, "", (scratch / "stdout.txt").string(),
+                                  (scratch / "stderr.txt").string(), false, &r.err);
+  if (pid < 0) return r;
+  while (::waitpid(pid, &r.status, 0) < 0 && errno == EINTR) {
   }
   r.out = readFile(scratch / "stdout.txt");
   r.err = readFile(scratch / "stderr.txt");
@@ -115,7 +66,8 @@ RunResult runDkgrasp(const std::vector<std::string>& args, const fs::path& scrat
 pid_t startDkgrasp(const std::vector<std::string>& args, const fs::path& scratch) {
   std::vector<std::string> argv = {DKGRASP_BINARY};
   argv.insert(argv.end(), args.begin(), args.end());
-  return spawn(argv, scratch, true).pid;
+  return spawnCaptured(argv, "", (scratch / "stdout.txt").string(),
+                       (scratch / "stderr.txt").string(), true, nullptr);
 }
 
 std::string readFile(const fs::path& path) {

@@ -2,6 +2,8 @@
 // tests that check exit codes, stderr lines and the files left behind.
 #pragma once
 
+#include <sys/types.h>
+
 #include <string>
 #include <vector>
 
@@ -34,6 +36,15 @@ struct BinaryRun {
   /// Number of newline-terminated lines on stderr.
   long errLines() const;
 };
+
+/// Starts `argv` (a program found on PATH or by its path, then its arguments) in `cwd` (empty:
+/// this process's) with stdin from /dev/null, stdout and stderr into the files `out_path` and
+/// `err_path`, and OMP_NUM_THREADS=1 (two shared cores); with `own_group`, in a process group
+/// of its own (so that it and its children can be killed together). Returns its pid, or -1
+/// with the reason in `error`. Every runner of the app tests starts its child here.
+pid_t spawnCaptured(const std::vector<std::string>& argv, const std::string& cwd,
+                    const std::string& out_path, const std::string& err_path, bool own_group,
+                    std::string* error);
 
 /// Runs `command` (a program found on PATH or by its path, then its arguments) under
 /// `timeout -k 5 60` (300 in a sanitized build), so that a hang fails (exit 124) instead of
