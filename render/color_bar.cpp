@@ -6,21 +6,11 @@
 #include <opencv2/imgproc.hpp>
 #include <stdexcept>
 
+#include "render/bgr_color.h"
+
 namespace dk::render {
 
 namespace {
-
-cv::Scalar toScalar(const Eigen::Vector3f& rgb) {
-  return cv::Scalar(std::lround(rgb[2] * 255.0f), std::lround(rgb[1] * 255.0f),
-                    std::lround(rgb[0] * 255.0f));
-}
-
-cv::Vec3b toBgr(const Rgb& rgb) {
-  auto byte = [](float c) {
-    return static_cast<unsigned char>(std::lround(std::clamp(c, 0.0f, 1.0f) * 255.0f));
-  };
-  return {byte(rgb[2]), byte(rgb[1]), byte(rgb[0])};
-}
 
 double tickStep(const std::vector<double>& ticks, double min, double max) {
   return ticks.size() > 1 ? ticks[1] - ticks[0] : std::max(std::abs(max - min), 1e-12);
@@ -123,7 +113,7 @@ void drawColorBar(cv::Mat& image, const cv::Rect& region, const ColorBarOptions&
   const TextExtent tickExtent = text.measure("0", tickStyle);
   const int tickLength = std::max(3, static_cast<int>(std::lround(0.35 * size)));
   const int gap = std::max(2, static_cast<int>(std::lround(0.25 * size)));
-  const cv::Scalar ink = toScalar(options.textColor);
+  const cv::Scalar ink = bgrScalar(options.textColor);
   const int labelHeight =
       options.label.empty() ? 0 : text.measure(options.label, labelStyle).height() + gap;
 
@@ -153,7 +143,7 @@ void drawColorBar(cv::Mat& image, const cv::Rect& region, const ColorBarOptions&
   for (int i = 0; i < length; ++i) {
     const double t = length > 1 ? static_cast<double>(i) / (length - 1) : 0.5;
     const double value = options.range.min + t * (options.range.max - options.range.min);
-    const cv::Vec3b bgr = toBgr(mapScalar(options.colormap, value, options.range));
+    const cv::Vec3b bgr = bgrPixel(mapScalar(options.colormap, value, options.range));
     if (vertical) {
       const int y = bar.y + bar.height - 1 - i;
       if (y < 0 || y >= canvas.rows) continue;

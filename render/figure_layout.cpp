@@ -5,14 +5,11 @@
 #include <opencv2/imgproc.hpp>
 #include <stdexcept>
 
+#include "render/bgr_color.h"
+
 namespace dk::render {
 
 namespace {
-
-cv::Scalar toScalar(const Rgb& rgb) {
-  auto byte = [](float c) { return std::lround(std::clamp(c, 0.0f, 1.0f) * 255.0f); };
-  return cv::Scalar(byte(rgb[2]), byte(rgb[1]), byte(rgb[0]));
-}
 
 int toPixels(double x) { return static_cast<int>(std::lround(x)); }
 
@@ -50,7 +47,7 @@ cv::Mat addTitleBar(const cv::Mat& panel, std::string_view title, TextRenderer& 
   style.vAlign = VAlign::kMiddle;
   const TextExtent extent = text.measure(title, style);
   const int barHeight = extent.height() + toPixels(0.6 * size);
-  cv::Mat out(bgr.rows + barHeight, bgr.cols, CV_8UC3, toScalar(options.background));
+  cv::Mat out(bgr.rows + barHeight, bgr.cols, CV_8UC3, bgrScalar(options.background));
   bgr.copyTo(out(cv::Rect(0, barHeight, bgr.cols, bgr.rows)));
   const double pad = 0.5 * size;
   const double x = options.align == HAlign::kLeft    ? pad
@@ -114,7 +111,7 @@ cv::Mat composeSheet(const std::vector<cv::Mat>& panels, TextRenderer& text,
 
   const int width = 2 * margin + std::max(gridWidth, headerWidth);
   const int height = 2 * margin + headerHeight + gridHeight;
-  cv::Mat sheet(height, width, CV_8UC3, toScalar(options.background));
+  cv::Mat sheet(height, width, CV_8UC3, bgrScalar(options.background));
 
   double y = margin;
   if (!options.title.empty()) {
@@ -170,7 +167,7 @@ cv::Mat renderTable(const Table& table, TextRenderer& text, const TableOptions& 
   const int rowCount = static_cast<int>(table.rows.size()) + (hasHeader ? 1 : 0);
   int width = 0;
   for (int w : columnWidth) width += w + 2 * padding;
-  cv::Mat image(rowCount * rowHeight + 1, width, CV_8UC3, toScalar(options.background));
+  cv::Mat image(rowCount * rowHeight + 1, width, CV_8UC3, bgrScalar(options.background));
 
   auto drawRow = [&](const std::vector<std::string>& row, int index, const TextStyle& style) {
     int x = 0;
@@ -189,19 +186,19 @@ cv::Mat renderTable(const Table& table, TextRenderer& text, const TableOptions& 
   };
   int index = 0;
   if (hasHeader) {
-    image(cv::Rect(0, 0, width, rowHeight)).setTo(toScalar(options.headerBackground));
+    image(cv::Rect(0, 0, width, rowHeight)).setTo(bgrScalar(options.headerBackground));
     drawRow(table.header, index++, headerStyle);
-    cv::line(image, {0, rowHeight}, {width - 1, rowHeight}, toScalar(options.rule), 1);
+    cv::line(image, {0, rowHeight}, {width - 1, rowHeight}, bgrScalar(options.rule), 1);
   }
   for (size_t r = 0; r < table.rows.size(); ++r, ++index) {
     if (r % 2 == 1) {
       image(cv::Rect(0, index * rowHeight + (hasHeader ? 1 : 0), width,
                      rowHeight - (hasHeader ? 1 : 0)))
-          .setTo(toScalar(options.stripe));
+          .setTo(bgrScalar(options.stripe));
     }
     drawRow(table.rows[r], index, bodyStyle);
   }
-  cv::line(image, {0, image.rows - 1}, {width - 1, image.rows - 1}, toScalar(options.rule), 1);
+  cv::line(image, {0, image.rows - 1}, {width - 1, image.rows - 1}, bgrScalar(options.rule), 1);
   return image;
 }
 

@@ -7,6 +7,7 @@
 #include <opencv2/imgproc.hpp>
 #include <stdexcept>
 
+#include "render/bgr_color.h"
 #include "render/color_bar.h"
 
 namespace dk::render {
@@ -15,11 +16,6 @@ namespace {
 
 constexpr int kShift = 4;  // sub-pixel bits for cv::line and cv::circle
 constexpr double kOne = 1 << kShift;
-
-cv::Scalar toScalar(const Rgb& rgb) {
-  auto byte = [](float c) { return std::lround(std::clamp(c, 0.0f, 1.0f) * 255.0f); };
-  return cv::Scalar(byte(rgb[2]), byte(rgb[1]), byte(rgb[0]));
-}
 
 cv::Point fixedPoint(const cv::Point2d& p) {
   // OpenCV's shifted coordinates address pixel corners; p is in pixel-centre coordinates.
@@ -83,12 +79,12 @@ LinePlot drawLinePlot(const std::vector<PlotSeries>& series,
   if (o.size.width < 200 || o.size.height < 200)
     throw std::invalid_argument("line plot: the image must be at least 200 x 200 pixels");
   LinePlot plot;
-  plot.image = cv::Mat(o.size, CV_8UC3, toScalar(o.background));
+  plot.image = cv::Mat(o.size, CV_8UC3, bgrScalar(o.background));
   cv::Mat& image = plot.image;
   const double size = o.textSizePx > 0.0 ? o.textSizePx : scaledTextSize(o.size, 0.022, 11.0);
   const int lineWidth =
       std::max(1, static_cast<int>(std::lround(o.lineWidthPx > 0.0 ? o.lineWidthPx : 0.14 * size)));
-  const cv::Scalar ink = toScalar(o.ink);
+  const cv::Scalar ink = bgrScalar(o.ink);
   const int gap = std::max(3, static_cast<int>(std::lround(0.4 * size)));
   const int tickLength = std::max(3, static_cast<int>(std::lround(0.4 * size)));
 
@@ -148,7 +144,7 @@ LinePlot drawLinePlot(const std::vector<PlotSeries>& series,
 
   // Grid, frame, ticks and tick labels.
   const Rgb gridRgb = 0.88f * o.background + 0.12f * o.ink;
-  const cv::Scalar gridColor = toScalar(gridRgb);
+  const cv::Scalar gridColor = bgrScalar(gridRgb);
   for (size_t k = 0; k < xTicks.size(); ++k) {
     const double x = plot.axes.toPixel({xTicks[k], plot.axes.yRange.min}).x;
     const int xi = static_cast<int>(std::lround(x - 0.5));
@@ -181,7 +177,7 @@ LinePlot drawLinePlot(const std::vector<PlotSeries>& series,
   if (!o.yLabel.empty()) {
     // FreeType text is horizontal: draw it on a strip and turn the strip a quarter left.
     const TextExtent e = text.measure(o.yLabel, labelStyle);
-    cv::Mat strip(e.height(), std::min(e.width, area.height), CV_8UC3, toScalar(o.background));
+    cv::Mat strip(e.height(), std::min(e.width, area.height), CV_8UC3, bgrScalar(o.background));
     TextStyle s = labelStyle;
     s.hAlign = HAlign::kCenter;
     s.vAlign = VAlign::kTop;
@@ -213,7 +209,7 @@ LinePlot drawLinePlot(const std::vector<PlotSeries>& series,
     std::vector<cv::Point> run;
     auto flush = [&] {
       if (run.size() > 1)
-        cv::polylines(image, run, false, toScalar(s.color), widthOf(k), cv::LINE_AA, kShift);
+        cv::polylines(image, run, false, bgrScalar(s.color), widthOf(k), cv::LINE_AA, kShift);
       run.clear();
     };
     for (const Eigen::Vector2d& p : s.points) {
@@ -231,13 +227,13 @@ LinePlot drawLinePlot(const std::vector<PlotSeries>& series,
     for (const Eigen::Vector2d& p : s.points)
       if (finite(p))
         cv::circle(image, fixedPoint(plot.axes.toPixel(p)), radiusOf(k) * (1 << kShift),
-                   toScalar(s.color), cv::FILLED, cv::LINE_AA, kShift);
+                   bgrScalar(s.color), cv::FILLED, cv::LINE_AA, kShift);
   }
   const int ringRadius = 2 * radiusOf(0) + lineWidth;
   for (const PlotHighlight& h : highlights)
     if (finite(h.point))
       cv::circle(image, fixedPoint(plot.axes.toPixel(h.point)), ringRadius * (1 << kShift),
-                 toScalar(h.color), std::max(2, lineWidth + 1), cv::LINE_AA, kShift);
+                 bgrScalar(h.color), std::max(2, lineWidth + 1), cv::LINE_AA, kShift);
 
   // Labels keep off the markers, the rings and the legend.
   std::vector<cv::Rect> taken;
@@ -301,13 +297,13 @@ LinePlot drawLinePlot(const std::vector<PlotSeries>& series,
     }
     const cv::Rect legendRect = boxAt(where);
     const cv::Point corner = legendRect.tl();
-    cv::rectangle(image, legendRect, toScalar(o.background), cv::FILLED);
-    cv::rectangle(image, legendRect, toScalar(gridRgb * 0.5f + o.ink * 0.5f), 1);
+    cv::rectangle(image, legendRect, bgrScalar(o.background), cv::FILLED);
+    cv::rectangle(image, legendRect, bgrScalar(gridRgb * 0.5f + o.ink * 0.5f), 1);
     taken.push_back(legendRect);
     for (size_t k = 0; k < entries.size(); ++k) {
       const double y = corner.y + gap + (k + 0.5) * rowHeight;
       const cv::Point2d a(corner.x + gap, y), b(corner.x + gap + sample, y);
-      const cv::Scalar colour = toScalar(entries[k]->color);
+      const cv::Scalar colour = bgrScalar(entries[k]->color);
       cv::line(image, fixedPoint(a), fixedPoint(b), colour, lineWidth, cv::LINE_AA, kShift);
       if (entries[k]->markers)
         cv::circle(image, fixedPoint(0.5 * (a + b)), markerRadius * (1 << kShift), colour,

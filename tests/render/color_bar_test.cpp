@@ -4,16 +4,11 @@
 
 #include <opencv2/core.hpp>
 
+#include "render/bgr_color.h"
 #include "tests/render/render_test_helpers.h"
 
 namespace dk::render {
 namespace {
-
-cv::Vec3b bgrOf(const Rgb& rgb) {
-  return {static_cast<unsigned char>(std::lround(rgb[2] * 255)),
-          static_cast<unsigned char>(std::lround(rgb[1] * 255)),
-          static_cast<unsigned char>(std::lround(rgb[0] * 255))};
-}
 
 int channelDistance(const cv::Vec3b& a, const cv::Vec3b& b) {
   return std::max({std::abs(a[0] - b[0]), std::abs(a[1] - b[1]), std::abs(a[2] - b[2])});
@@ -47,8 +42,8 @@ TEST(ColorBar, VerticalBarRunsLowAtTheBottomAndCarriesText) {
 
   cv::Point low;
   cv::Point high;
-  EXPECT_LE(nearestColour(image, region, bgrOf(viridis(0.0)), &low), 3);
-  EXPECT_LE(nearestColour(image, region, bgrOf(viridis(1.0)), &high), 3);
+  EXPECT_LE(nearestColour(image, region, bgrPixel(viridis(0.0)), &low), 3);
+  EXPECT_LE(nearestColour(image, region, bgrPixel(viridis(1.0)), &high), 3);
   EXPECT_GT(low.y, high.y + 300) << "low values at the bottom";
   // Nothing outside the region was touched.
   cv::Mat outside = image.clone();
@@ -73,8 +68,8 @@ TEST(ColorBar, HorizontalDivergingBarIsWhiteInTheMiddle) {
   testing::saveForInspection("color_bar_horizontal", image);
   cv::Point blue;
   cv::Point red;
-  EXPECT_LE(nearestColour(image, region, bgrOf(diverging(-1.0)), &blue), 3);
-  EXPECT_LE(nearestColour(image, region, bgrOf(diverging(1.0)), &red), 3);
+  EXPECT_LE(nearestColour(image, region, bgrPixel(diverging(-1.0)), &blue), 3);
+  EXPECT_LE(nearestColour(image, region, bgrPixel(diverging(1.0)), &red), 3);
   EXPECT_LT(blue.x + 700, red.x);
   const cv::Vec3b middle = image.at<cv::Vec3b>(blue.y, (blue.x + red.x) / 2);
   EXPECT_GE(std::min({middle[0], middle[1], middle[2]}), 245);

@@ -4,21 +4,16 @@
 
 #include <opencv2/core.hpp>
 
+#include "render/bgr_color.h"
 #include "tests/render/render_test_helpers.h"
 
 namespace dk::render {
 namespace {
 
-cv::Vec3b bgrOf(const Rgb& rgb) {
-  return {static_cast<unsigned char>(std::lround(rgb[2] * 255)),
-          static_cast<unsigned char>(std::lround(rgb[1] * 255)),
-          static_cast<unsigned char>(std::lround(rgb[0] * 255))};
-}
-
 // Pixels within `tolerance` of `colour` in every channel, inside `region`.
 int pixelsOfColour(const cv::Mat& image, const cv::Rect& region, const Rgb& colour,
                    int tolerance = 6) {
-  const cv::Vec3b target = bgrOf(colour);
+  const cv::Vec3b target = bgrPixel(colour);
   int count = 0;
   const cv::Rect r = region & cv::Rect(0, 0, image.cols, image.rows);
   for (int y = r.y; y < r.y + r.height; ++y)
