@@ -6,6 +6,7 @@
 
 #include "core/fold_repair.h"
 #include "core/surface_samples.h"
+#include "core/vertex_triangles.h"
 
 namespace dk {
 
@@ -22,24 +23,6 @@ struct PrimalState {
 void placeOnSurface(const SphereChart& chart, PrimalState& s) {
   s.x.resize(s.u.rows(), 3);
   for (int k = 0; k < static_cast<int>(s.u.rows()); ++k) s.x.row(k) = chart.toSurface(s.at[k]);
-}
-
-// The triangles around each vertex of G (CSR: ring[begin[i] .. begin[i + 1]]).
-struct Star {
-  std::vector<int> begin, ring;
-};
-
-Star vertexStars(const Triangles& triangles, int vertex_count) {
-  Star s;
-  s.begin.assign(vertex_count + 1, 0);
-  for (int t = 0; t < triangles.rows(); ++t)
-    for (int k = 0; k < 3; ++k) ++s.begin[triangles(t, k) + 1];
-  for (int i = 0; i < vertex_count; ++i) s.begin[i + 1] += s.begin[i];
-  s.ring.resize(s.begin[vertex_count]);
-  std::vector<int> fill(s.begin.begin(), s.begin.end() - 1);
-  for (int t = 0; t < triangles.rows(); ++t)
-    for (int k = 0; k < 3; ++k) s.ring[fill[triangles(t, k)]++] = t;
-  return s;
 }
 
 Eigen::Vector3d towards(const Eigen::Vector3d& from, const Eigen::Vector3d& to, double f) {
@@ -134,7 +117,7 @@ void ownCells(const Triangles& triangles, const std::vector<std::array<int, 3>>&
 // each vertex takes the largest of the steps 1, 1/2, 1/4, ... towards its target that keeps
 // its own triangles positively oriented, given where the vertices before it went.
 // Deterministic, and G stays an embedding after every move.
-void applyMoves(const Triangles& triangles, const Star& star, const SphereChart& chart,
+void applyMoves(const Triangles& triangles, const VertexTriangles& star, const SphereChart& chart,
                 int halvings, const Points& proposed, const std::vector<int>& target,
                 PrimalState& s) {
   const int v = static_cast<int>(s.u.rows());
@@ -147,7 +130,7 @@ void applyMoves(const Triangles& triangles, const Star& star, const SphereChart&
       s.u.row(i) = towards(from, to, f);
       bool valid = true;
       for (int r = star.begin[i]; r < star.begin[i + 1] && valid; ++r) {
-        const int t = star.ring[r];
+        const int t = star.triangles[r];
         valid = sphereOrientation(s.u.row(triangles(t, 0)), s.u.row(triangles(t, 1)),
                                   s.u.row(triangles(t, 2))) > 0.0;
       }
@@ -171,7 +154,7 @@ void applyMoves(const Triangles& triangles, const Star& star, const SphereChart&
 // would invert a triangle of G on the sphere are halved, then dropped, so G stays an
 // embedding and the surface points it names stay in order.
 void lloydStep(const Triangles& triangles, const std::vector<std::array<int, 3>>& across,
-               const Star& star, const SphereChart& chart, int halvings, Cells& cells,
+               const VertexTriangles& star, const SphereChart& chart, int halvings, Cells& cells,
                PrimalState& s) {
   const int v = static_cast<int>(s.u.rows());
   ownCells(triangles, across, s, cells);
@@ -258,7 +241,7 @@ ImplosionResult fitThroughSphere(const std::vector<TessellatedSphere>& hierarchy
     const int steps = level <= o.coarse_level ? o.coarse_iterations : o.level_iterations;
     if (steps == 0) continue;
     const std::vector<std::array<int, 3>> across = triangleAdjacency(g.triangles);
-    const Star star = vertexStars(g.triangles, g.vertexCount());
+    const VertexTriangles star = vertexTriangles(g.triangles, g.vertexCount());
     Cells cells = makeCells(chart, g.triangles, across, s, o.samples_per_vertex * g.vertexCount());
     for (int step = 0; step < steps; ++step)
       lloydStep(g.triangles, across, star, chart, o.halvings, cells, s);

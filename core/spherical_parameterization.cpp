@@ -14,6 +14,7 @@
 
 #include "core/errors.h"
 #include "core/mesh_topology.h"
+#include "core/vertex_triangles.h"
 
 // KSB12 below: Kazhdan, Solomon and Ben-Chen, "Can mean-curvature flow be modified to be
 // non-singular?", SGP 2012.
@@ -495,24 +496,6 @@ FlowOutcome flowToSphere(Embedding x, Eigen::VectorXd mass, const Triangles& tri
   outcome.converged = outcome.sphericity < options.sphericity_tolerance ||
                       outcome.iterations - best_step >= kStallSteps;
   return outcome;
-}
-
-// For every vertex, its incident triangles (CSR: begin[v] .. begin[v + 1]).
-struct VertexTriangles {
-  std::vector<int> begin, triangles;
-};
-
-VertexTriangles vertexTriangles(const Triangles& triangles, int vertex_count) {
-  VertexTriangles result;
-  result.begin.assign(vertex_count + 1, 0);
-  for (int f = 0; f < triangles.rows(); ++f)
-    for (int k = 0; k < 3; ++k) ++result.begin[triangles(f, k) + 1];
-  for (int v = 0; v < vertex_count; ++v) result.begin[v + 1] += result.begin[v];
-  result.triangles.resize(result.begin[vertex_count]);
-  std::vector<int> fill(result.begin.begin(), result.begin.end() - 1);
-  for (int f = 0; f < triangles.rows(); ++f)
-    for (int k = 0; k < 3; ++k) result.triangles[fill[triangles(f, k)]++] = f;
-  return result;
 }
 
 int countInvertedAround(const Embedding& u, const Triangles& triangles,
