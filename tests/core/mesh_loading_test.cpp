@@ -495,7 +495,7 @@ TEST_F(MeshLoadingFileTest, OffIndexOutOfRange) {
 }
 
 // ---------------------------------------------------------------------------------------------
-// The OBJ reader (not assimp's: see mesh_loading.cpp).
+// The OBJ reader (not assimp's: see core/obj_reader.h).
 
 TEST_F(MeshLoadingFileTest, ObjKeepsItsOwnVertexList) {
   const LoadedMesh loaded = loadMesh(write("tet.obj", kTetrahedronObj));
