@@ -4,6 +4,7 @@
 #include <chrono>
 #include <string>
 
+#include "core/area_equalization.h"
 #include "core/cone_curvature.h"
 #include "core/errors.h"
 #include "core/node_normals.h"
@@ -50,14 +51,22 @@ MwsModel buildMwsModel(const SurfaceQuery& surface_unit, const MwsOptions& optio
   m.fit_method = "shrink-wrap";
   if (options.spherical_fallback && genus_zero &&
       (m.fit.quality.folded_nodes > 0 || m.fit.quality.bridging_nodes > 0)) {
-    const SphericalParameterization map = parameterizeOnSphere(surface_unit.mesh());
+    SphericalParameterization map = parameterizeOnSphere(surface_unit.mesh());
     if (map.valid) {
-      const SphereChart chart(surface_unit.mesh(), map.sphere_positions);
-      ImplosionResult other = fitThroughSphere(hierarchy, surface_unit, chart, options.spherical_fit);
-      if (betterFit(other.quality, m.fit.quality)) {
-        m.fit = std::move(other);
-        m.fit_method = "spherical-parameterization";
-      }
+      auto tryChart = [&](const Points& sphere_positions, const char* method) {
+        const SphereChart chart(surface_unit.mesh(), sphere_positions);
+        ImplosionResult other =
+            fitThroughSphere(hierarchy, surface_unit, chart, options.spherical_fit);
+        if (betterFit(other.quality, m.fit.quality)) {
+          m.fit = std::move(other);
+          m.fit_method = method;
+        }
+      };
+      // The conformal chart keeps the fit's triangles well shaped; the area-corrected one
+      // gives thin protrusions their share of the nodes. Neither wins on every object.
+      tryChart(map.sphere_positions, "spherical-parameterization");
+      equalizeSphereAreas(surface_unit.mesh(), map.sphere_positions, options.area_equalization);
+      tryChart(map.sphere_positions, "area-corrected-spherical-parameterization");
     }
   }
   m.sphere = std::move(hierarchy.back());

@@ -5,6 +5,7 @@
 #include <Eigen/Core>
 #include <string>
 
+#include "core/area_equalization.h"
 #include "core/implosion.h"
 #include "core/spherical_fit.h"
 #include "core/surface_query.h"
@@ -22,6 +23,8 @@ struct MwsOptions {
   /// through its spherical parameterisation and keep the better fit (spec §3's fallback).
   bool spherical_fallback = true;
   SphericalFitOptions spherical_fit;  ///< the fallback's fit
+  /// The fallback fits through the conformal chart and through the chart this corrects.
+  AreaEqualizationOptions area_equalization;
 };
 
 /// Wall-clock time of each stage, milliseconds.
@@ -35,7 +38,8 @@ struct MwsTimings {
 struct MwsModel {
   TessellatedSphere sphere;        ///< TI (same node indices and graph as TR)
   ImplosionResult fit;             ///< TR node positions, distances, flags and fit quality
-  std::string fit_method;          ///< "shrink-wrap" or "spherical-parameterization"
+  /// "shrink-wrap", "spherical-parameterization" or "area-corrected-spherical-parameterization"
+  std::string fit_method;
   Points normals;                  ///< n x 3 TR node normals (spec §5)
   WaveFronts wave_fronts;          ///< WF_0..WF_max_cone_order of every node
   Eigen::MatrixXd cone_curvature;  ///< n x max_cone_order, column j-1 = CC_j

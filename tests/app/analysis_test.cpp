@@ -51,6 +51,28 @@ INSTANTIATE_TEST_SUITE_P(Meshes, RealMeshFit,
                            return s.substr(0, s.find('.'));
                          });
 
+// Thin protrusions that the conformal chart shrinks to specks (the dino's legs and tail, the
+// bunny's ears) are reached through the area-corrected chart: at L = 3 it gives the dino 28
+// bridging nodes and a coverage max of 0.111 (the conformal chart's fit: 74 and 0.363) and the
+// bunny 0.092 (0.162). At L = 4 and 5 the dino keeps the conformal fit (docs/design.md).
+TEST(RealMeshFit, ThinProtrusionsAreReachedThroughTheAreaCorrectedChart) {
+  struct Case {
+    const char* mesh;
+    double max_coverage;  // the conformal chart's fit: 0.363 and 0.162
+    int max_bridging;     // and 74 and 0
+  };
+  for (const Case& c : {Case{"dino.off", 0.2, 73}, Case{"bunny_npm.obj", 0.12, 0}}) {
+    const Analysis a = run(c.mesh, 3);
+    const FitQuality& q = a.model.fit.quality;
+    std::cout << c.mesh << ": " << a.model.fit_method << ", bridging " << q.bridging_nodes
+              << ", coverage max " << q.coverage_max << "\n";
+    EXPECT_EQ(a.model.fit_method, "area-corrected-spherical-parameterization") << c.mesh;
+    EXPECT_EQ(q.folded_nodes, 0) << c.mesh;
+    EXPECT_LT(q.coverage_max, c.max_coverage) << c.mesh;
+    EXPECT_LE(q.bridging_nodes, c.max_bridging) << c.mesh;
+  }
+}
+
 TEST(RealMeshFit, ErrorFallsAsTheLevelRises) {
   for (const char* name : {"duck.obj", "ycb_006_mustard_bottle.obj", "ellipsoid.off"}) {
     double previous = 1e9;
