@@ -1,5 +1,5 @@
 // Area correction of a spherical parameterisation. The conformal map shrinks thin protrusions
-// exponentially (dino.off's feet by 1e-10 in area, half its triangles by 1e-8), so a fit that
+// exponentially (half of dino.off's triangles by more than 1e-8 in area), so a fit that
 // spreads TI's nodes through it finds no room for them there and truncates the limbs. This
 // step moves the images one vertex at a time, first to give each triangle its share of the
 // sphere, then down the symmetric Dirichlet energy, which penalises shrinkage and shear alike;

@@ -32,8 +32,8 @@ int invertedTriangles(const TriangleMesh& mesh, const Points& u) {
   return inverted;
 }
 
-// The case it is for: the conformal map shrinks the dino's feet and tail by up to 1e-20 in
-// area (areaDistortion 5e10); corrected, the spread of the area ratio is about 8.
+// The case it is for: the conformal map shrinks half of the dino's triangles by more than 1e-8
+// in area (areaDistortion 5e10); corrected, the spread of the area ratio is about 8.
 TEST(AreaEqualization, BringsTheDinoChartCloseToEquiarealWithoutInvertingATriangle) {
   const TriangleMesh dino = loadUnit("dino.off");
   SphericalParameterization map = parameterizeOnSphere(dino);
