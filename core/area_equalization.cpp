@@ -191,15 +191,6 @@ Eigen::Vector2d areaBalancingMove(const std::vector<double>& area, const Star& s
   return move;
 }
 
-// Whether every triangle around vertex i still has a positively oriented image.
-bool starPositive(const TriangleMesh& mesh, const Points& u, const VertexTriangles& vt, int i) {
-  for (int r = vt.begin[i]; r < vt.begin[i + 1]; ++r) {
-    const auto tri = mesh.triangles.row(vt.triangles[r]);
-    if (!(sphereOrientation(u.row(tri(0)), u.row(tri(1)), u.row(tri(2))) > 0.0)) return false;
-  }
-  return true;
-}
-
 }  // namespace
 
 AreaEqualizationReport equalizeSphereAreas(const TriangleMesh& mesh, Points& u,
@@ -234,7 +225,7 @@ AreaEqualizationReport equalizeSphereAreas(const TriangleMesh& mesh, Points& u,
       bool moved = false;
       for (int k = 0; k <= o.halvings && !move.isZero() && !moved; ++k) {
         u.row(i) = (from + move.x() * e1 + move.y() * e2).normalized();
-        moved = starPositive(mesh, u, vt, i);
+        moved = starPositive(mesh.triangles, u, vt, i);
         if (!moved) move *= 0.5;
       }
       if (!moved) {

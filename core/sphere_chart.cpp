@@ -40,6 +40,17 @@ double sphereOrientation(const Eigen::Vector3d& a, const Eigen::Vector3d& b,
   return a.dot((b - a).cross(c - a));
 }
 
+bool starPositive(const Triangles& triangles, const Points& sphere, const VertexTriangles& star,
+                  int i) {
+  for (int r = star.begin[i]; r < star.begin[i + 1]; ++r) {
+    const int t = star.triangles[r];
+    if (!(sphereOrientation(sphere.row(triangles(t, 0)), sphere.row(triangles(t, 1)),
+                            sphere.row(triangles(t, 2))) > 0.0))
+      return false;
+  }
+  return true;
+}
+
 std::vector<std::array<int, 3>> triangleAdjacency(const Triangles& triangles) {
   const int nt = static_cast<int>(triangles.rows());
   std::vector<std::pair<std::pair<int, int>, int>> directed(3 * nt);

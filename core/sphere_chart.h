@@ -9,6 +9,7 @@
 
 #include "core/surface_query.h"
 #include "core/triangle_mesh.h"
+#include "core/vertex_triangles.h"
 
 namespace dk {
 
@@ -76,5 +77,10 @@ int walkOnSphere(const Points& sphere, const Triangles& triangles,
 /// points nearly coincide: positive when a, b, c turn counter-clockwise seen from outside.
 double sphereOrientation(const Eigen::Vector3d& a, const Eigen::Vector3d& b,
                          const Eigen::Vector3d& c);
+
+/// Whether every triangle of vertex i's star (`star`, over `triangles`) has a positively
+/// oriented image among the unit vectors `sphere`: the test every move on the sphere must pass.
+bool starPositive(const Triangles& triangles, const Points& sphere, const VertexTriangles& star,
+                  int i);
 
 }  // namespace dk

@@ -128,13 +128,7 @@ void applyMoves(const Triangles& triangles, const VertexTriangles& star, const S
     double f = 1.0;
     for (int h = 0; h <= halvings; ++h, f *= 0.5) {
       s.u.row(i) = towards(from, to, f);
-      bool valid = true;
-      for (int r = star.begin[i]; r < star.begin[i + 1] && valid; ++r) {
-        const int t = star.triangles[r];
-        valid = sphereOrientation(s.u.row(triangles(t, 0)), s.u.row(triangles(t, 1)),
-                                  s.u.row(triangles(t, 2))) > 0.0;
-      }
-      if (valid) {
+      if (starPositive(triangles, s.u, star, i)) {
         moved[i] = 1;
         break;
       }

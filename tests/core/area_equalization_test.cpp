@@ -5,23 +5,13 @@
 #include <cstdio>
 #include <string>
 
-#include "core/mesh_loading.h"
 #include "core/sphere_chart.h"
 #include "core/spherical_parameterization.h"
+#include "tests/core/test_pipeline.h"
 #include "tests/core/test_shapes.h"
 
 namespace dk {
 namespace {
-
-// The unit frame of the callers: bounding-box centre at the origin, farthest vertex at 1.
-TriangleMesh loadUnit(const std::string& name) {
-  TriangleMesh mesh = loadMesh(std::string(DKGRASP_TEST_DATA) + "/" + name).mesh;
-  const Eigen::RowVector3d centre =
-      0.5 * (mesh.vertices.colwise().minCoeff() + mesh.vertices.colwise().maxCoeff());
-  mesh.vertices.rowwise() -= centre;
-  mesh.vertices /= mesh.vertices.rowwise().norm().maxCoeff();
-  return mesh;
-}
 
 int invertedTriangles(const TriangleMesh& mesh, const Points& u) {
   int inverted = 0;
@@ -35,7 +25,7 @@ int invertedTriangles(const TriangleMesh& mesh, const Points& u) {
 // The case it is for: the conformal map shrinks half of the dino's triangles by more than 1e-8
 // in area (areaDistortion 5e10); corrected, the spread of the area ratio is about 8.
 TEST(AreaEqualization, BringsTheDinoChartCloseToEquiarealWithoutInvertingATriangle) {
-  const TriangleMesh dino = loadUnit("dino.off");
+  const TriangleMesh dino = test::loadUnitTestMesh("dino.off");
   SphericalParameterization map = parameterizeOnSphere(dino);
   ASSERT_TRUE(map.valid) << map.failure;
   const AreaEqualizationReport report = equalizeSphereAreas(dino, map.sphere_positions);
@@ -60,7 +50,7 @@ TEST(AreaEqualization, LeavesAnEquiarealMapEquiareal) {
 }
 
 TEST(AreaEqualization, IsDeterministic) {
-  const TriangleMesh bunny = loadUnit("bunny_npm.obj");
+  const TriangleMesh bunny = test::loadUnitTestMesh("bunny_npm.obj");
   const SphericalParameterization map = parameterizeOnSphere(bunny);
   ASSERT_TRUE(map.valid) << map.failure;
   Points a = map.sphere_positions, b = map.sphere_positions;
@@ -75,7 +65,7 @@ TEST(AreaEqualization, IsDeterministic) {
 
 // The work budget bounds the time on a large mesh: the step stops within a sweep of it.
 TEST(AreaEqualization, StopsAtItsWorkBudget) {
-  const TriangleMesh dino = loadUnit("dino.off");
+  const TriangleMesh dino = test::loadUnitTestMesh("dino.off");
   SphericalParameterization map = parameterizeOnSphere(dino);
   ASSERT_TRUE(map.valid) << map.failure;
   AreaEqualizationOptions options;

@@ -27,6 +27,11 @@ TriangleMesh loadTestMesh(const std::string& name) {
   return m;
 }
 
+TriangleMesh loadUnitTestMesh(const std::string& name) {
+  const TriangleMesh m = loadTestMesh(name);
+  return normalized(m, computeNormalization(m, analyzeTopology(m).watertight));
+}
+
 int kernelsAbove(const SimplifiedNormalRepresentation& snr, double percent) {
   int count = 0;
   for (const DirectionKernel& k : snr.kernels) count += k.amplitude_percent >= percent;

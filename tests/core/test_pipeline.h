@@ -28,6 +28,9 @@ std::string dataPath(const std::string& name);
 /// A mesh of tests/data, loaded, cleaned and consistently oriented.
 TriangleMesh loadTestMesh(const std::string& name);
 
+/// loadTestMesh's mesh in the unit frame of spec §1, as `analyze` normalises it.
+TriangleMesh loadUnitTestMesh(const std::string& name);
+
 /// Kernels of at least `percent` amplitude.
 int kernelsAbove(const SimplifiedNormalRepresentation& snr, double percent);
 
