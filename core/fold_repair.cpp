@@ -297,6 +297,20 @@ FoldRepairReport repairFolds(const NodeNeighbors& nb, const SurfaceQuery& surfac
                              std::vector<char>& bridging, Points& x,
                              const FoldRepairOptions& o) {
   FoldRepairReport report = projectFolds(nb, surface, bridging, x, o);
+  // Slow folds (a thin limb the lattice wraps tightly) often clear with more rounds, which
+  // keeps their nodes on the surface. Where they do not, the extra rounds may have drifted
+  // into a tangle the membrane cannot undo, so it starts from the first rounds' result.
+  if (report.folded_after > 0 && o.extra_rounds > 0) {
+    Points longer = x;
+    FoldRepairOptions more = o;
+    more.max_rounds = o.extra_rounds;
+    const FoldRepairReport extra = projectFolds(nb, surface, bridging, longer, more);
+    report.rounds += extra.rounds;
+    if (extra.folded_after == 0) {
+      x.swap(longer);
+      report.folded_after = 0;
+    }
+  }
   // Each release either puts a region back unfolded or leaves more nodes off the surface, and
   // the rings grow while folds remain.
   for (size_t attempt = 0; report.folded_after > 0 && attempt < o.membrane_rings.size(); ++attempt) {

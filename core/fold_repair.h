@@ -12,7 +12,10 @@ namespace dk {
 
 /// Parameters of repairFolds. Lengths in units of the local node spacing.
 struct FoldRepairOptions {
-  int max_rounds = 60;    ///< projection rounds before the repair gives up
+  int max_rounds = 60;    ///< projection rounds before the membrane fallback
+  /// Further projection rounds tried where folds remain after max_rounds; their result is kept
+  /// only if it has no fold left, else the fallback starts from where max_rounds left off.
+  int extra_rounds = 140;
   double margin = 0.25;   ///< the cosine between node and surface normal it aims for
   double max_step = 0.3;  ///< largest move of a node per round
   int ring = 2;           ///< the region around a fold: its nodes within this many hops
@@ -35,6 +38,8 @@ struct FoldRepairReport {
 /// 1. Projection rounds: each violated node asks its three neighbours (whose positions make its
 ///    normal) for the smallest move, tangent to the surface, that would raise the cosine to the
 ///    margin; the moves of a round are averaged, capped and projected back onto the surface.
+///    Where max_rounds leave folds, extra_rounds more are tried on a copy, kept if they clear
+///    every fold.
 /// 2. Where folds remain, the nodes around them are released from the surface and relaxed as
 ///    a membrane spanning the sound nodes around (a Tutte embedding, valid where that ring is
 ///    convex); each released node that lands near the surface with an agreeing normal is put

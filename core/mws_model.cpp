@@ -53,10 +53,9 @@ MwsModel buildMwsModel(const SurfaceQuery& surface_unit, const MwsOptions& optio
       (m.fit.quality.folded_nodes > 0 || m.fit.quality.bridging_nodes > 0)) {
     SphericalParameterization map = parameterizeOnSphere(surface_unit.mesh());
     if (map.valid) {
-      auto tryChart = [&](const Points& sphere_positions, const char* method) {
-        const SphereChart chart(surface_unit.mesh(), sphere_positions);
-        ImplosionResult other =
-            fitThroughSphere(hierarchy, surface_unit, chart, options.spherical_fit);
+      auto tryFit = [&](const SphereChart& chart, const SphericalFitOptions& fit_options,
+                        const char* method) {
+        ImplosionResult other = fitThroughSphere(hierarchy, surface_unit, chart, fit_options);
         if (betterFit(other.quality, m.fit.quality)) {
           m.fit = std::move(other);
           m.fit_method = method;
@@ -64,9 +63,18 @@ MwsModel buildMwsModel(const SurfaceQuery& surface_unit, const MwsOptions& optio
       };
       // The conformal chart keeps the fit's triangles well shaped; the area-corrected one
       // gives thin protrusions their share of the nodes. Neither wins on every object.
-      tryChart(map.sphere_positions, "spherical-parameterization");
+      tryFit(SphereChart(surface_unit.mesh(), map.sphere_positions), options.spherical_fit,
+             "spherical-parameterization");
       equalizeSphereAreas(surface_unit.mesh(), map.sphere_positions, options.area_equalization);
-      tryChart(map.sphere_positions, "area-corrected-spherical-parameterization");
+      const SphereChart corrected(surface_unit.mesh(), map.sphere_positions);
+      tryFit(corrected, options.spherical_fit, "area-corrected-spherical-parameterization");
+      // Where the lattice wraps a thin limb, Lloyd steps on the fine levels shear its cells
+      // until their normals fold (the dino's legs from L = 4); the coarse levels' triangles,
+      // only split 1-to-4 from there on, keep their shapes.
+      SphericalFitOptions coarse_lloyd = options.spherical_fit;
+      coarse_lloyd.level_iterations = 0;
+      if (options.level > coarse_lloyd.coarse_level && options.spherical_fit.level_iterations > 0)
+        tryFit(corrected, coarse_lloyd, "area-corrected-spherical-parameterization-coarse-lloyd");
     }
   }
   m.sphere = std::move(hierarchy.back());

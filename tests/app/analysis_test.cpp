@@ -52,9 +52,9 @@ INSTANTIATE_TEST_SUITE_P(Meshes, RealMeshFit,
                          });
 
 // Thin protrusions that the conformal chart shrinks to specks (the dino's legs and tail, the
-// bunny's ears) are reached through the area-corrected chart: at L = 3 it gives the dino 28
-// bridging nodes and a coverage max of 0.111 (the conformal chart's fit: 74 and 0.363) and the
-// bunny 0.092 (0.162). At L = 4 and 5 the dino keeps the conformal fit (docs/design.md).
+// bunny's ears) are reached through the area-corrected chart: at L = 3 it gives the dino no
+// bridging node and a coverage max of 0.111 (the conformal chart's fit: 74 and 0.363) and the
+// bunny 0.075 (0.162). At L = 5 the dino keeps the conformal fit (docs/design.md).
 TEST(RealMeshFit, ThinProtrusionsAreReachedThroughTheAreaCorrectedChart) {
   struct Case {
     const char* mesh;
@@ -66,11 +66,27 @@ TEST(RealMeshFit, ThinProtrusionsAreReachedThroughTheAreaCorrectedChart) {
     const FitQuality& q = a.model.fit.quality;
     std::cout << c.mesh << ": " << a.model.fit_method << ", bridging " << q.bridging_nodes
               << ", coverage max " << q.coverage_max << "\n";
-    EXPECT_EQ(a.model.fit_method, "area-corrected-spherical-parameterization") << c.mesh;
+    EXPECT_EQ(a.model.fit_method.rfind("area-corrected-spherical-parameterization", 0), 0u)
+        << c.mesh << ": " << a.model.fit_method;
     EXPECT_EQ(q.folded_nodes, 0) << c.mesh;
     EXPECT_LT(q.coverage_max, c.max_coverage) << c.mesh;
     EXPECT_LE(q.bridging_nodes, c.max_bridging) << c.mesh;
   }
+}
+
+// At L = 4 the Lloyd steps of the fine levels shear the cells that wrap the dino's legs until
+// they fold, so the fit through the corrected chart with Lloyd steps on the coarse levels only
+// is kept: it reaches the legs (coverage max 0.086; the conformal chart's fit, kept before,
+// 0.249 with the fold repair's extra rounds and 0.302 without).
+TEST(RealMeshFit, DinoLegsAreReachedAtLevelFour) {
+  const Analysis a = run("dino.off", 4);
+  const FitQuality& q = a.model.fit.quality;
+  std::cout << "dino L4: " << a.model.fit_method << ", bridging " << q.bridging_nodes
+            << ", coverage max " << q.coverage_max << "\n";
+  EXPECT_EQ(a.model.fit_method, "area-corrected-spherical-parameterization-coarse-lloyd");
+  EXPECT_EQ(q.folded_nodes, 0);
+  EXPECT_LE(q.bridging_nodes, 10);
+  EXPECT_LT(q.coverage_max, 0.12);
 }
 
 TEST(RealMeshFit, ErrorFallsAsTheLevelRises) {

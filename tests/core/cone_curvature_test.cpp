@@ -2,6 +2,10 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cmath>
+#include <vector>
+
 #include "core/node_normals.h"
 
 namespace dk {
@@ -18,6 +22,32 @@ TEST(ConeCurvature, UnitSphereAtLevelThreeMatchesTheSpecOnAverage) {
   EXPECT_NEAR(cc.col(2).mean(), 0.111, 0.01);
   for (int i = 0; i < s.nodeCount(); ++i)
     for (int j = 0; j < 10; ++j) ASSERT_GT(cc(i, j), 0.0) << "a sphere is convex everywhere";
+}
+
+// Why the spec's "± 0.01 at every node" cannot hold on this lattice: on TI itself the 12
+// pentagons move CC_2 up to 0.166 (CC_3 up to 0.136), more than the fitted TR's 0.134
+// (implosion_test), while the nodes whose 3-ball is hexagonal stay near the spec's values.
+TEST(ConeCurvature, PentagonsOfTiSpreadItFarBeyondTheSpecsTolerance) {
+  const TessellatedSphere s = buildTessellatedSphere(3);
+  const WaveFronts wf(s.neighbors, 3);
+  const Eigen::MatrixXd cc =
+      coneCurvature(wf, s.directions, nodeNormals(s.neighbors, s.directions), 3);
+  std::vector<char> pentagon(s.nodeCount(), 0);
+  for (const auto& p : s.patches)
+    if (p.size() == 5)
+      for (int i : p) pentagon[i] = 1;
+  double regular_max = 0.0, max2 = 0.0, max3 = 0.0;
+  for (int i = 0; i < s.nodeCount(); ++i) {
+    bool clear = true;
+    for (int j = 0; j <= 3; ++j)
+      for (int m : wf.layer(i, j)) clear = clear && !pentagon[m];
+    if (clear) regular_max = std::max(regular_max, std::abs(cc(i, 1) - 0.081));
+    max2 = std::max(max2, cc(i, 1));
+    max3 = std::max(max3, cc(i, 2));
+  }
+  EXPECT_LT(regular_max, 0.012);
+  EXPECT_GT(max2, 0.15);
+  EXPECT_GT(max3, 0.13);
 }
 
 TEST(ConeCurvature, GrowsWithOrderOnASphereAndFlipsSignInside) {

@@ -3,7 +3,11 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cstdio>
 
+#include "core/spherical_fit.h"
+#include "core/spherical_parameterization.h"
+#include "tests/core/test_pipeline.h"
 #include "tests/core/test_shapes.h"
 
 namespace dk {
@@ -71,6 +75,28 @@ TEST(FoldRepair, LeavesAnUnfoldedFitAlone) {
   EXPECT_EQ(r.folded_before, 0);
   EXPECT_EQ(r.rounds, 0);
   EXPECT_EQ(s.x, before);
+}
+
+// The fit of the dino at L = 4 through its conformal chart ends with folds on the legs that the
+// first 60 projection rounds do not clear. Without the extra rounds the membrane fallback takes
+// them off the surface (383 bridging nodes); with them none is left off.
+TEST(FoldRepair, ExtraRoundsClearSlowFoldsWithoutBridging) {
+  const TriangleMesh dino = test::loadUnitTestMesh("dino.off");
+  const SurfaceQuery surface(dino);
+  const SphericalParameterization map = parameterizeOnSphere(dino);
+  ASSERT_TRUE(map.valid) << map.failure;
+  const SphereChart chart(dino, map.sphere_positions);
+  const std::vector<TessellatedSphere> hierarchy = buildTessellatedSphereHierarchy(4);
+  SphericalFitOptions o;
+  const FitQuality with = fitThroughSphere(hierarchy, surface, chart, o).quality;
+  o.fold_repair.extra_rounds = 0;
+  const FitQuality without = fitThroughSphere(hierarchy, surface, chart, o).quality;
+  std::printf("[ repair ] dino L4 conformal: bridging %d -> %d\n", without.bridging_nodes,
+              with.bridging_nodes);
+  EXPECT_EQ(with.folded_nodes, 0);
+  EXPECT_EQ(without.folded_nodes, 0);
+  EXPECT_GT(without.bridging_nodes, 100);
+  EXPECT_LE(with.bridging_nodes, 10);
 }
 
 }  // namespace
