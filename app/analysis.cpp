@@ -120,9 +120,10 @@ Analysis analyze(const AnalysisOptions& options) {
   a.timings_ms["epsilon"] = msSince(stage);
   if (a.grasps.search.top.empty()) {
     const bool gripper = options.grasp.gripper.width > 0 || options.grasp.search.max_width < 1e300;
-    a.warnings.push_back(gripper ? "no force-closure pair between two kernels that the gripper "
-                                   "can reach: the grasp list is empty"
-                                 : "no force-closure pair between two kernels: the grasp list is empty");
+    a.warnings.push_back(
+        gripper ? "no force-closure pair between two kernels that the gripper "
+                  "can reach: the grasp list is empty"
+                : "no force-closure pair between two kernels: the grasp list is empty");
   }
 
   a.timings_ms["total"] = msSince(start);

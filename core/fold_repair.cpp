@@ -39,7 +39,8 @@ NodeState evaluate(const NodeNeighbors& nb, const SurfaceQuery& surface, const P
   NodeState s;
   s.normal = rawNormal(nb, x, i);
   const double len = s.normal.norm();
-  const Eigen::Vector3d unit = len > 0.0 ? Eigen::Vector3d(s.normal / len) : Eigen::Vector3d::Zero();
+  const Eigen::Vector3d unit =
+      len > 0.0 ? Eigen::Vector3d(s.normal / len) : Eigen::Vector3d::Zero();
   s.surface = surface.closestPoint(x.row(i).transpose(), unit, radius).normal;
   s.cosine = len > 0.0 ? s.surface.dot(unit) : -1.0;
   return s;
@@ -71,7 +72,8 @@ std::vector<char> foldedNodes(const NodeNeighbors& nb, const SurfaceQuery& surfa
   const int n = static_cast<int>(x.rows());
   std::vector<char> folded(n, 0);
 #pragma omp parallel for schedule(static)
-  for (int i = 0; i < n; ++i) folded[i] = evaluate(nb, surface, x, i, kAnywhere).cosine < 0.0 ? 1 : 0;
+  for (int i = 0; i < n; ++i)
+    folded[i] = evaluate(nb, surface, x, i, kAnywhere).cosine < 0.0 ? 1 : 0;
   return folded;
 }
 
@@ -313,9 +315,10 @@ FoldRepairReport repairFolds(const NodeNeighbors& nb, const SurfaceQuery& surfac
   }
   // Each release either puts a region back unfolded or leaves more nodes off the surface, and
   // the rings grow while folds remain.
-  for (size_t attempt = 0; report.folded_after > 0 && attempt < o.membrane_rings.size(); ++attempt) {
-    const std::vector<int> region =
-        regionAround(nb, foldedOnSurface(nb, surface, bridging, x), bridging, o.membrane_rings[attempt]);
+  for (size_t attempt = 0; report.folded_after > 0 && attempt < o.membrane_rings.size();
+       ++attempt) {
+    const std::vector<int> region = regionAround(nb, foldedOnSurface(nb, surface, bridging, x),
+                                                 bridging, o.membrane_rings[attempt]);
     report.released += releaseAsMembrane(nb, surface, region, o.membrane_sweeps, bridging, x);
     const std::vector<char> folded = foldedOnSurface(nb, surface, bridging, x);
     report.folded_after = static_cast<int>(std::count(folded.begin(), folded.end(), 1));

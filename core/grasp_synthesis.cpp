@@ -11,7 +11,8 @@ namespace dk {
 
 namespace {
 double msSince(std::chrono::steady_clock::time_point start) {
-  return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+  return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start)
+      .count();
 }
 
 // Shortest text that reads back as the same number: "0.5", "100", "1e-07" (std::to_string would

@@ -216,7 +216,8 @@ void lloydStep(const TessellatedSphere& ti, const SurfaceQuery& surface,
     double radius = std::numeric_limits<double>::infinity();
     for (int node : ti.patches[p]) radius = std::min(radius, bound(anchor, node, mean));
     ClosestPoint closest;
-    centre.row(p) = held[p] ? mean : surfaceTarget(surface, mean, normal, &closest, nullptr, radius);
+    centre.row(p) =
+        held[p] ? mean : surfaceTarget(surface, mean, normal, &closest, nullptr, radius);
     centre_normal.row(p) = normal;
   }
   const CellSums cells = cellSums(centre, centre_normal, samples);
@@ -364,7 +365,8 @@ bool onRim(const TriangleMesh& mesh, const std::vector<std::array<char, 3>>& bou
   for (int k = 0; k < 3; ++k) {
     if (!rim[k]) continue;
     const Eigen::Vector3d p = corner[k], q = corner[(k + 1) % 3];
-    const double t = std::clamp((c.point - p).dot(q - p) / std::max((q - p).squaredNorm(), 1e-300), 0.0, 1.0);
+    const double t =
+        std::clamp((c.point - p).dot(q - p) / std::max((q - p).squaredNorm(), 1e-300), 0.0, 1.0);
     if ((p + t * (q - p) - c.point).norm() <= 1e-9 * (q - p).norm()) return true;
   }
   return false;
@@ -405,7 +407,8 @@ void rejoin(const TessellatedSphere& ti, const SurfaceQuery& surface,
             const std::vector<std::array<char, 3>>& boundary, const ImplosionOptions& o,
             const Points& x, const Points& anchor, std::vector<char>& bridging) {
   if (std::find(bridging.begin(), bridging.end(), 1) == bridging.end()) return;
-  const std::vector<char> still = bridgingNodes(ti.neighbors, surface, boundary, o, x, anchor, true);
+  const std::vector<char> still =
+      bridgingNodes(ti.neighbors, surface, boundary, o, x, anchor, true);
   for (int i = 0; i < ti.nodeCount(); ++i) bridging[i] = bridging[i] && still[i];
 }
 
@@ -538,7 +541,8 @@ ImplosionResult implode(const std::vector<TessellatedSphere>& hierarchy,
   r.bridging = bridgingNodes(coarse.neighbors, surface, boundary, o, r.positions, anchor, false);
   spread(coarse, o.coarse_lloyd_iterations);
   // A fold left at one level would become four at the next: repair every level.
-  iterations += repairFolds(coarse.neighbors, surface, r.bridging, r.positions, o.fold_repair).rounds;
+  iterations +=
+      repairFolds(coarse.neighbors, surface, r.bridging, r.positions, o.fold_repair).rounds;
 
   // Finer levels start on the surface from the coarser fit: relax and project, then spread.
   for (int level = first + 1; level <= top; ++level) {

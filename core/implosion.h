@@ -43,7 +43,7 @@ struct FitQuality {
   double max_distance = 0;        ///< max node-to-surface distance
   double coverage_mean = 0;       ///< mean distance from samples of S to the TR surface
   double coverage_max = 0;        ///< max distance from samples of S to the TR surface
-  int folded_nodes = 0;           ///< node normal opposite to the surface normal at its closest point
+  int folded_nodes = 0;           ///< node normal opposing the surface normal at its closest point
   int bridging_nodes = 0;         ///< nodes left off the surface (holes, deep concavities)
   double spacing_mean = 0;        ///< mean TR edge length
   double spacing_spread = 0;      ///< coefficient of variation (std/mean) of TR edge lengths

@@ -15,15 +15,18 @@ namespace dk {
 
 namespace {
 double msSince(std::chrono::steady_clock::time_point start) {
-  return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+  return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start)
+      .count();
 }
 }  // namespace
 
 void validate(const MwsOptions& o) {
   if (o.level < 2 || o.level > 6)
-    throw UsageError("--level must be in 2..6 (320 to 81920 nodes), got " + std::to_string(o.level));
+    throw UsageError("--level must be in 2..6 (320 to 81920 nodes), got " +
+                     std::to_string(o.level));
   if (o.max_cone_order < 3 || o.max_cone_order > 20)
-    throw UsageError("cone curvature order must be in 3..20, got " + std::to_string(o.max_cone_order));
+    throw UsageError("cone curvature order must be in 3..20, got " +
+                     std::to_string(o.max_cone_order));
   const ImplosionOptions& i = o.implosion;
   if (!(i.start_radius >= 1.0 && i.start_radius <= 10.0))
     throw UsageError("implosion start radius must be in [1, 10]");

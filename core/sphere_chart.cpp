@@ -64,7 +64,8 @@ std::vector<std::array<int, 3>> triangleAdjacency(const Triangles& triangles) {
       const std::pair<int, int> twin{triangles(t, (k + 1) % 3), triangles(t, k)};
       const auto it = std::lower_bound(directed.begin(), directed.end(), std::make_pair(twin, -1));
       if (it == directed.end() || it->first != twin)
-        throw std::invalid_argument("triangleAdjacency: the mesh is not closed and consistently oriented");
+        throw std::invalid_argument(
+            "triangleAdjacency: the mesh is not closed and consistently oriented");
       across[t][k] = it->second / 3;
     }
   return across;

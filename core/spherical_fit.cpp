@@ -261,7 +261,8 @@ ImplosionResult fitThroughSphere(const std::vector<TessellatedSphere>& hierarchy
                         sphereOrientation(ub, uc, image) >= 0.0 &&
                         sphereOrientation(uc, ua, image) >= 0.0;
     r.positions.row(j) =
-        inside ? cp.point : chart.toSurface(chart.locate((ua + ub + uc).normalized(), s.at[a].triangle));
+        inside ? cp.point
+               : chart.toSurface(chart.locate((ua + ub + uc).normalized(), s.at[a].triangle));
   }
   r.bridging.assign(ti.nodeCount(), 0);
   iterations += repairFolds(ti.neighbors, surface, r.bridging, r.positions, o.fold_repair).rounds;

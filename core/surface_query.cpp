@@ -89,7 +89,8 @@ bool closestPointCallback(RTCPointQueryFunctionArguments* args) {
     better = false;
   } else if (state->preferred_normal) {
     const double mine = (*state->face_normals)[t].dot(*state->preferred_normal);
-    const double theirs = (*state->face_normals)[state->best.triangle].dot(*state->preferred_normal);
+    const double theirs =
+        (*state->face_normals)[state->best.triangle].dot(*state->preferred_normal);
     better = mine > theirs || (mine == theirs && t < state->best.triangle);
   } else {
     better = t < state->best.triangle;
@@ -188,9 +189,10 @@ ClosestPoint SurfaceQuery::closestPointImpl(const Eigen::Vector3d& p,
   query.time = 0.f;
   const bool bounded = radius < std::numeric_limits<double>::infinity();
   // Padded as in the callback, so that float rounding never culls a triangle within radius.
-  query.radius = bounded ? std::nextafter(static_cast<float>(radius + kTieDistance) * 1.0001f + 1e-7f,
-                                          std::numeric_limits<float>::max())
-                         : std::numeric_limits<float>::infinity();
+  query.radius = bounded
+                     ? std::nextafter(static_cast<float>(radius + kTieDistance) * 1.0001f + 1e-7f,
+                                      std::numeric_limits<float>::max())
+                     : std::numeric_limits<float>::infinity();
   RTCPointQueryContext context;
   rtcInitPointQueryContext(&context);
   rtcPointQuery(impl_->scene, &query, &context, closestPointCallback, &state);

@@ -13,7 +13,9 @@ unsigned char byte(float c) {
 
 }  // namespace
 
-cv::Scalar bgrScalar(const Rgb& rgb) { return cv::Scalar(byte(rgb[2]), byte(rgb[1]), byte(rgb[0])); }
+cv::Scalar bgrScalar(const Rgb& rgb) {
+  return cv::Scalar(byte(rgb[2]), byte(rgb[1]), byte(rgb[0]));
+}
 
 cv::Vec3b bgrPixel(const Rgb& rgb) { return {byte(rgb[2]), byte(rgb[1]), byte(rgb[0])}; }
 

@@ -103,19 +103,23 @@ TEST(RealMeshFit, ErrorFallsAsTheLevelRises) {
 TriangleMesh moveMesh(const TriangleMesh& m, const Eigen::Matrix3d& r, const Eigen::Vector3d& t,
                       double s) {
   TriangleMesh out = m;
-  for (int i = 0; i < m.vertexCount(); ++i) out.vertices.row(i) = s * (r * m.vertices.row(i).transpose()) + t;
+  for (int i = 0; i < m.vertexCount(); ++i)
+    out.vertices.row(i) = s * (r * m.vertices.row(i).transpose()) + t;
   return out;
 }
 
 // Writes `mesh` as an OBJ so the moved copy goes through the whole pipeline, loader included.
 std::string writeObj(const TriangleMesh& mesh, const std::string& name) {
-  const auto path = std::filesystem::temp_directory_path() / (std::to_string(::getpid()) + "_" + name);
+  const auto path =
+      std::filesystem::temp_directory_path() / (std::to_string(::getpid()) + "_" + name);
   std::ofstream out(path);
   out.precision(17);
   for (int i = 0; i < mesh.vertexCount(); ++i)
-    out << "v " << mesh.vertices(i, 0) << " " << mesh.vertices(i, 1) << " " << mesh.vertices(i, 2) << "\n";
+    out << "v " << mesh.vertices(i, 0) << " " << mesh.vertices(i, 1) << " " << mesh.vertices(i, 2)
+        << "\n";
   for (int t = 0; t < mesh.triangleCount(); ++t)
-    out << "f " << mesh.triangles(t, 0) + 1 << " " << mesh.triangles(t, 1) + 1 << " " << mesh.triangles(t, 2) + 1 << "\n";
+    out << "f " << mesh.triangles(t, 0) + 1 << " " << mesh.triangles(t, 1) + 1 << " "
+        << mesh.triangles(t, 2) + 1 << "\n";
   return path.string();
 }
 
@@ -146,7 +150,8 @@ TEST_P(FreeFormInvariance, KernelsAndBestGraspBarelyMove) {
   const Analysis base = analyze(o);
   const auto reference = significant(base);
   ASSERT_FALSE(base.grasps.search.top.empty());
-  const double wave_front = 1.5 * base.normalization.lengthToInput(base.model.fit.quality.spacing_mean);
+  const double wave_front =
+      1.5 * base.normalization.lengthToInput(base.model.fit.quality.spacing_mean);
   auto contacts = [](const Analysis& a, const Grasp& g) {
     return std::pair<Eigen::Vector3d, Eigen::Vector3d>(
         a.normalization.toInput(a.grasps.field.positions.row(g.p).transpose()),
@@ -161,15 +166,17 @@ TEST_P(FreeFormInvariance, KernelsAndBestGraspBarelyMove) {
   std::normal_distribution<double> gauss;
   std::uniform_real_distribution<double> offset(-10, 10), scale(0.1, 10);
   for (int trial = 0; trial < 4; ++trial) {
-    const Eigen::Matrix3d r =
-        Eigen::Quaterniond(gauss(rng), gauss(rng), gauss(rng), gauss(rng)).normalized().toRotationMatrix();
+    const Eigen::Matrix3d r = Eigen::Quaterniond(gauss(rng), gauss(rng), gauss(rng), gauss(rng))
+                                  .normalized()
+                                  .toRotationMatrix();
     const Eigen::Vector3d t(offset(rng), offset(rng), offset(rng));
     const double s = scale(rng);
     AnalysisOptions moved = o;
     moved.mesh_path = writeObj(moveMesh(base.mesh_input, r, t, s), "dkgrasp_moved.obj");
     const Analysis a = analyze(moved);
     const auto amplitudes = significant(a);
-    const int count_change = std::abs(static_cast<int>(amplitudes.size()) - static_cast<int>(reference.size()));
+    const int count_change =
+        std::abs(static_cast<int>(amplitudes.size()) - static_cast<int>(reference.size()));
     double max_change = 0;
     for (size_t k = 0; k < std::min(amplitudes.size(), reference.size()); ++k)
       max_change = std::max(max_change, std::abs(amplitudes[k] - reference[k]));
@@ -182,7 +189,8 @@ TEST_P(FreeFormInvariance, KernelsAndBestGraspBarelyMove) {
     p = r.transpose() * (p - t) / s;
     q = r.transpose() * (q - t) / s;
     double nearest_top = 1e300;
-    for (const Grasp& g : base.grasps.search.top) nearest_top = std::min(nearest_top, distance({p, q}, contacts(base, g)));
+    for (const Grasp& g : base.grasps.search.top)
+      nearest_top = std::min(nearest_top, distance({p, q}, contacts(base, g)));
     const double literal = distance({p, q}, contacts(base, base.grasps.search.top.front()));
     const double f0 = base.grasps.search.top.front().quality.quality;
 
@@ -207,10 +215,11 @@ TEST_P(FreeFormInvariance, KernelsAndBestGraspBarelyMove) {
     EXPECT_NEAR(there.features.alpha, original.quality.features.alpha, 0.1) << GetParam();
     EXPECT_NEAR(there.features.lambda, original.quality.features.lambda,
                 base.model.fit.quality.spacing_mean) << GetParam();
-    std::cout << GetParam() << " trial " << trial << ": the original best pair in the moved model: F "
-              << there.quality << " (F_rho " << there.factors.rho << ", F_sigma " << there.factors.sigma
-              << ", alpha " << there.features.alpha << " vs " << original.quality.features.alpha
-              << ", lambda " << there.features.lambda << " vs " << original.quality.features.lambda << ")\n";
+    std::cout << GetParam() << " trial " << trial
+              << ": the original best pair in the moved model: F " << there.quality << " (F_rho "
+              << there.factors.rho << ", F_sigma " << there.factors.sigma << ", alpha "
+              << there.features.alpha << " vs " << original.quality.features.alpha << ", lambda "
+              << there.features.lambda << " vs " << original.quality.features.lambda << ")\n";
     std::cout << GetParam() << " trial " << trial << ": significant kernels " << reference.size()
               << " -> " << amplitudes.size() << ", largest amplitude change " << max_change
               << " points; best F " << f0 << " -> " << best.quality.quality << "; best grasp moved "
@@ -248,7 +257,8 @@ TEST(Analysis, MaxOpeningRejectsWiderPairs) {
   ASSERT_FALSE(limited.grasps.search.top.empty());
   for (const Grasp& grasp : limited.grasps.search.top) {
     const double w = limited.normalization.lengthToInput(
-        (limited.grasps.field.positions.row(grasp.p) - limited.grasps.field.positions.row(grasp.q)).norm());
+        (limited.grasps.field.positions.row(grasp.p) - limited.grasps.field.positions.row(grasp.q))
+            .norm());
     EXPECT_LE(w, g.search.max_width);
   }
 }
@@ -257,7 +267,8 @@ TEST(Analysis, MaxOpeningRejectsWiderPairs) {
 // the flanges at x = -0.164 and 0.125 (input units, axis x; see gripper_clearance_test.cpp).
 int coreGrasps(const Analysis& a) {
   auto onCore = [&](int node) {
-    const Eigen::Vector3d x = a.normalization.toInput(a.grasps.field.positions.row(node).transpose());
+    const Eigen::Vector3d x =
+        a.normalization.toInput(a.grasps.field.positions.row(node).transpose());
     return x.x() > -0.164 && x.x() < 0.125 && std::hypot(x.y(), x.z()) < 0.25;
   };
   int count = 0;
@@ -275,7 +286,8 @@ TEST(Analysis, FingersTooWideForTheSpoolCoreAreRejected) {
   thin.gripper.depth = 0.1;
   wide.gripper.width = 0.35;  // and long: depth + width/2 > the gap (gripper_clearance_test.cpp)
   wide.gripper.depth = 0.3;
-  const Analysis free = run("spool.off", 3), a = run("spool.off", 3, thin), b = run("spool.off", 3, wide);
+  const Analysis free = run("spool.off", 3), a = run("spool.off", 3, thin),
+                 b = run("spool.off", 3, wide);
   EXPECT_GT(coreGrasps(free), 0);
   EXPECT_GT(coreGrasps(a), 0);
   EXPECT_EQ(coreGrasps(b), 0);
@@ -283,9 +295,10 @@ TEST(Analysis, FingersTooWideForTheSpoolCoreAreRejected) {
   // hub is narrower than they are), and the warning says why the list is empty.
   EXPECT_LT(b.grasps.search.top.size(), a.grasps.search.top.size());
   if (b.grasps.search.top.empty()) {
-    EXPECT_NE(std::find_if(b.warnings.begin(), b.warnings.end(),
-                           [](const std::string& w) { return w.find("gripper") != std::string::npos; }),
-              b.warnings.end());
+    EXPECT_NE(
+        std::find_if(b.warnings.begin(), b.warnings.end(),
+                     [](const std::string& w) { return w.find("gripper") != std::string::npos; }),
+        b.warnings.end());
   }
 }
 

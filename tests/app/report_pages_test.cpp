@@ -87,7 +87,8 @@ TEST(ReportPages, FitErrorIsTheFarthestNodeAndTheFarthestSurfacePoint) {
   // The mean node distance is about 1e-17 once nodes are projected onto S; the page shows the
   // two distances that can be large: nodes off S (bridges) and S off the model (truncation).
   const std::filesystem::path folder = std::filesystem::temp_directory_path() /
-                                       ("dkgrasp_report_pages_" + std::to_string(getpid())) / "dino";
+                                       ("dkgrasp_report_pages_" + std::to_string(getpid())) /
+                                       "dino";
   std::filesystem::create_directories(folder);
   std::ofstream(folder / "analysis.json")
       << R"({"direction_kernels": [], "grasps": [], "input": {"warnings": []},

@@ -51,9 +51,10 @@ TEST(DirectionKernels, CubeHasSixEqualKernelsAtRightAngles) {
       for (bool refined : {false, true}) {
         const auto& ka = snr.kernels[a];
         const auto& kb = snr.kernels[b];
-        const double angle =
-            angleBetween(refined ? ka.normal_refined : ka.normal, refined ? kb.normal_refined : kb.normal);
-        const double off = std::min(std::abs(angle - 90 * kDegree), std::abs(angle - 180 * kDegree));
+        const double angle = angleBetween(refined ? ka.normal_refined : ka.normal,
+                                          refined ? kb.normal_refined : kb.normal);
+        const double off =
+            std::min(std::abs(angle - 90 * kDegree), std::abs(angle - 180 * kDegree));
         // Eq. 4 averages TI directions, so it is quantised to TI's cells (5.7° at L = 3) and
         // pulled by the edge nodes' votes; the refined normal is not.
         const double cell = std::sqrt(4.0 * std::numbers::pi / 1280);
@@ -111,8 +112,8 @@ TEST_P(Polyhedron, KernelsAreInvariantUnderSimilarities) {
   std::mt19937 rng(7);
   std::uniform_real_distribution<double> offset(-100, 100), scale(0.01, 50);
   for (int trial = 0; trial < 3; ++trial) {
-    const TriangleMesh moved = test::transformed(base, randomRotation(rng),
-                                                 {offset(rng), offset(rng), offset(rng)}, scale(rng));
+    const TriangleMesh moved = test::transformed(
+        base, randomRotation(rng), {offset(rng), offset(rng), offset(rng)}, scale(rng));
     const auto amplitudes = significantAmplitudes(test::analyzeMesh(moved, 3).grasps.snr);
     ASSERT_EQ(amplitudes.size(), reference.size()) << c.name << " trial " << trial;
     for (size_t k = 0; k < amplitudes.size(); ++k)

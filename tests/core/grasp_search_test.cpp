@@ -77,20 +77,23 @@ TEST_P(BruteForceEquality, BothStrategiesEqualTheBruteForce) {
 
 INSTANTIATE_TEST_SUITE_P(
     Meshes, BruteForceEquality,
-    ::testing::Combine(::testing::Values(MeshCase{"cube", cube}, MeshCase{"pyramid", test::makeSquarePyramid},
+    ::testing::Combine(::testing::Values(MeshCase{"cube", cube},
+                                         MeshCase{"pyramid", test::makeSquarePyramid},
                                          MeshCase{"dodecahedron", dodecahedron},
                                          MeshCase{"duck", duck}, MeshCase{"bunny", bunny},
                                          MeshCase{"mustard", mustard}),
                        ::testing::Values(2, 3)),
     [](const auto& info) {
-      return std::string(std::get<0>(info.param).name) + "_L" + std::to_string(std::get<1>(info.param));
+      return std::string(std::get<0>(info.param).name) + "_L" +
+             std::to_string(std::get<1>(info.param));
     });
 
 TEST(GraspSearch, BoxBestGraspJoinsOppositeFaceCentres) {
   // A box with three different side lengths: the best grasp crosses its two largest faces.
   Eigen::Matrix3d stretch = Eigen::Vector3d(1.0, 0.8, 0.6).asDiagonal();
   TriangleMesh box = test::makeCube();
-  for (int i = 0; i < box.vertexCount(); ++i) box.vertices.row(i) = stretch * box.vertices.row(i).transpose();
+  for (int i = 0; i < box.vertexCount(); ++i)
+    box.vertices.row(i) = stretch * box.vertices.row(i).transpose();
   const auto object = test::analyzeMesh(box, 3);
   const auto& top = object.grasps.search.top;
   ASSERT_FALSE(top.empty());

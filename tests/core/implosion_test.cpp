@@ -232,7 +232,8 @@ TEST(Implosion, OpenBunnyHolesAreBridgedWithoutFolds) {
     for (int v : rim) centre += o.mesh_unit.vertices.row(v).transpose();
     centre /= static_cast<double>(rim.size());
     double radius = 0;
-    for (int v : rim) radius = std::max(radius, (o.mesh_unit.vertices.row(v).transpose() - centre).norm());
+    for (int v : rim)
+      radius = std::max(radius, (o.mesh_unit.vertices.row(v).transpose() - centre).norm());
     if (radius < 1.5 * spacing) continue;
     ++wide;
     int bridging = 0;

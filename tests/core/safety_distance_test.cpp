@@ -17,7 +17,8 @@ TEST(SafetyDistance, BallAroundANodeHasItsRadiusInCompleteWaveFronts) {
   const SafetyDistances d = computeSafetyDistances(s.neighbors, s.directions, label);
   EXPECT_EQ(d.complete_order[0], 5);
   double expected = 1e9;
-  for (int m : wf.layer(0, 5)) expected = std::min(expected, (s.directions.row(m) - s.directions.row(0)).norm());
+  for (int m : wf.layer(0, 5))
+    expected = std::min(expected, (s.directions.row(m) - s.directions.row(0)).norm());
   EXPECT_DOUBLE_EQ(d.rho[0], expected);
   // A node of the ball's last layer touches label 1: WF_1 is incomplete.
   EXPECT_EQ(d.complete_order[wf.layer(0, 5)[0]], 0);
@@ -35,7 +36,8 @@ TEST(SafetyDistance, MatchesTheDefinitionNodeByNode) {
   const TessellatedSphere s = buildTessellatedSphere(2);
   const WaveFronts wf(s.neighbors, 30);
   std::vector<int> label(s.nodeCount());
-  for (int i = 0; i < s.nodeCount(); ++i) label[i] = s.directions(i, 2) > 0.3 ? 0 : (s.directions(i, 0) > 0 ? 1 : 2);
+  for (int i = 0; i < s.nodeCount(); ++i)
+    label[i] = s.directions(i, 2) > 0.3 ? 0 : (s.directions(i, 0) > 0 ? 1 : 2);
   const SafetyDistances d = computeSafetyDistances(s.neighbors, s.directions, label);
   for (int i = 0; i < s.nodeCount(); ++i) {
     int j_max = 0;
@@ -49,7 +51,8 @@ TEST(SafetyDistance, MatchesTheDefinitionNodeByNode) {
     double rho = 0;
     if (j_max > 0) {
       rho = 1e9;
-      for (int m : wf.layer(i, j_max)) rho = std::min(rho, (s.directions.row(m) - s.directions.row(i)).norm());
+      for (int m : wf.layer(i, j_max))
+        rho = std::min(rho, (s.directions.row(m) - s.directions.row(i)).norm());
     }
     ASSERT_DOUBLE_EQ(d.rho[i], rho) << "node " << i;
   }

@@ -15,7 +15,8 @@ namespace {
 double area(const TriangleMesh& m) {
   double total = 0;
   for (int t = 0; t < m.triangleCount(); ++t) {
-    const Eigen::Vector3d a = m.vertices.row(m.triangles(t, 0)), b = m.vertices.row(m.triangles(t, 1)),
+    const Eigen::Vector3d a = m.vertices.row(m.triangles(t, 0)),
+                          b = m.vertices.row(m.triangles(t, 1)),
                           c = m.vertices.row(m.triangles(t, 2));
     total += 0.5 * (b - a).cross(c - a).norm();
   }
@@ -32,7 +33,8 @@ void expectOnTriangles(const TriangleMesh& m, const SurfaceSamples& s) {
                               s.barycentric(k, 1) * m.vertices.row(tri(1)) +
                               s.barycentric(k, 2) * m.vertices.row(tri(2));
     ASSERT_LT((p - s.points.row(k).transpose()).norm(), 1e-12);
-    const Eigen::Vector3d a = m.vertices.row(tri(0)), b = m.vertices.row(tri(1)), c = m.vertices.row(tri(2));
+    const Eigen::Vector3d a = m.vertices.row(tri(0)), b = m.vertices.row(tri(1)),
+                          c = m.vertices.row(tri(2));
     ASSERT_GT(s.normals.row(k).dot((b - a).cross(c - a).normalized()), 1.0 - 1e-12);
   }
 }

@@ -60,7 +60,8 @@ TriangleMesh makeUvSphere(int stacks, int slices, double radius) {
       tris.emplace_back(ring(i, j), ring(i + 1, j), ring(i + 1, j + 1));
       tris.emplace_back(ring(i, j), ring(i + 1, j + 1), ring(i, j + 1));
     }
-  for (int j = 0; j < slices; ++j) tris.emplace_back(south, ring(stacks - 1, j + 1), ring(stacks - 1, j));
+  for (int j = 0; j < slices; ++j)
+    tris.emplace_back(south, ring(stacks - 1, j + 1), ring(stacks - 1, j));
   TriangleMesh m;
   m.vertices.resize(static_cast<int>(pts.size()), 3);
   for (int k = 0; k < static_cast<int>(pts.size()); ++k) m.vertices.row(k) = pts[k];
