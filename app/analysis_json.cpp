@@ -42,23 +42,39 @@ json inputJson(const Analysis& a) {
   return j;
 }
 
+json fitQualityJson(const FitQuality& q) {
+  return {{"mean_distance", number(q.mean_distance)},
+          {"max_distance", number(q.max_distance)},
+          {"coverage_mean_distance", number(q.coverage_mean)},
+          {"coverage_max_distance", number(q.coverage_max)},
+          {"folded_nodes", q.folded_nodes},
+          {"bridging_nodes", q.bridging_nodes},
+          {"spacing_mean", number(q.spacing_mean)},
+          {"spacing_spread", number(q.spacing_spread)},
+          {"iterations", q.iterations},
+          {"frame", "unit"}};
+}
+
 json modelJson(const Analysis& a) {
-  const FitQuality& q = a.model.fit.quality;
-  json fit = {{"mean_distance", number(q.mean_distance)},
-              {"max_distance", number(q.max_distance)},
-              {"coverage_mean_distance", number(q.coverage_mean)},
-              {"coverage_max_distance", number(q.coverage_max)},
-              {"folded_nodes", q.folded_nodes},
-              {"bridging_nodes", q.bridging_nodes},
-              {"spacing_mean", number(q.spacing_mean)},
-              {"spacing_spread", number(q.spacing_spread)},
-              {"iterations", q.iterations},
-              {"frame", "unit"}};
+  json candidates = json::array();
+  for (const FitCandidate& c : a.model.fit_candidates) {
+    json entry = fitQualityJson(c.quality);
+    entry["method"] = c.method;
+    candidates.push_back(entry);
+  }
+  json chart = nullptr;
+  if (const auto& r = a.model.chart_correction)
+    chart = {{"area_distortion_before", number(r->distortion_before)},
+             {"area_distortion_after", number(r->distortion_after)},
+             {"sweeps", r->sweeps},
+             {"updates", r->updates}};
   return {{"level", a.model.sphere.level},
           {"fit_method", a.model.fit_method},
           {"nodes", a.model.nodeCount()},
           {"patches", a.model.sphere.patchCount()},
-          {"fit", fit}};
+          {"fit", fitQualityJson(a.model.fit.quality)},
+          {"fit_candidates", candidates},
+          {"chart_correction", chart}};
 }
 
 json epsilonParametersJson(const Analysis& a) {

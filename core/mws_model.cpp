@@ -52,6 +52,7 @@ MwsModel buildMwsModel(const SurfaceQuery& surface_unit, const MwsOptions& optio
   std::vector<TessellatedSphere> hierarchy = buildTessellatedSphereHierarchy(options.level);
   m.fit = implode(hierarchy, surface_unit, options.implosion);
   m.fit_method = "shrink-wrap";
+  m.fit_candidates.push_back({m.fit_method, m.fit.quality});
   if (options.spherical_fallback && genus_zero &&
       (m.fit.quality.folded_nodes > 0 || m.fit.quality.bridging_nodes > 0)) {
     SphericalParameterization map = parameterizeOnSphere(surface_unit.mesh());
@@ -59,6 +60,7 @@ MwsModel buildMwsModel(const SurfaceQuery& surface_unit, const MwsOptions& optio
       auto tryFit = [&](const SphereChart& chart, const SphericalFitOptions& fit_options,
                         const char* method) {
         ImplosionResult other = fitThroughSphere(hierarchy, surface_unit, chart, fit_options);
+        m.fit_candidates.push_back({method, other.quality});
         if (betterFit(other.quality, m.fit.quality)) {
           m.fit = std::move(other);
           m.fit_method = method;
@@ -68,7 +70,8 @@ MwsModel buildMwsModel(const SurfaceQuery& surface_unit, const MwsOptions& optio
       // gives thin protrusions their share of the nodes. Neither wins on every object.
       tryFit(SphereChart(surface_unit.mesh(), map.sphere_positions), options.spherical_fit,
              "spherical-parameterization");
-      equalizeSphereAreas(surface_unit.mesh(), map.sphere_positions, options.area_equalization);
+      m.chart_correction =
+          equalizeSphereAreas(surface_unit.mesh(), map.sphere_positions, options.area_equalization);
       const SphereChart corrected(surface_unit.mesh(), map.sphere_positions);
       tryFit(corrected, options.spherical_fit, "area-corrected-spherical-parameterization");
       // Where the lattice wraps a thin limb, Lloyd steps on the fine levels shear its cells

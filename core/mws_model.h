@@ -3,7 +3,9 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <optional>
 #include <string>
+#include <vector>
 
 #include "core/area_equalization.h"
 #include "core/implosion.h"
@@ -34,12 +36,24 @@ struct MwsTimings {
   double cone_curvature_ms = 0;
 };
 
+/// One fit buildMwsModel tried, and how good it came out.
+struct FitCandidate {
+  std::string method;  ///< a fit_method value
+  FitQuality quality;  ///< as ImplosionResult::quality
+};
+
 /// TR and everything the grasp analysis reads from it. Unit frame.
 struct MwsModel {
   TessellatedSphere sphere;        ///< TI (same node indices and graph as TR)
   ImplosionResult fit;             ///< TR node positions, distances, flags and fit quality
-  /// "shrink-wrap", "spherical-parameterization" or "area-corrected-spherical-parameterization"
+  /// "shrink-wrap", "spherical-parameterization", "area-corrected-spherical-parameterization"
+  /// or "area-corrected-spherical-parameterization-coarse-lloyd" (docs/analysis-schema.md)
   std::string fit_method;
+  /// Every fit tried, in the order tried (the shrink-wrap first); the kept one is the best by
+  /// betterFit, and names fit_method.
+  std::vector<FitCandidate> fit_candidates;
+  /// The area correction of the sphere chart, when the spherical fallback ran it.
+  std::optional<AreaEqualizationReport> chart_correction;
   Points normals;                  ///< n x 3 TR node normals (spec §5)
   WaveFronts wave_fronts;          ///< WF_0..WF_max_cone_order of every node
   Eigen::MatrixXd cone_curvature;  ///< n x max_cone_order, column j-1 = CC_j

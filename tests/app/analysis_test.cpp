@@ -7,7 +7,9 @@
 #include <filesystem>
 #include <fstream>
 #include <random>
+#include <string>
 #include <unistd.h>
+#include <vector>
 
 #include "app/analysis_json.h"
 
@@ -53,13 +55,13 @@ INSTANTIATE_TEST_SUITE_P(Meshes, RealMeshFit,
 
 // Thin protrusions that the conformal chart shrinks to specks (the dino's legs and tail, the
 // bunny's ears) are reached through the area-corrected chart: at L = 3 it gives the dino no
-// bridging node and a coverage max of 0.111 (the conformal chart's fit: 74 and 0.363) and the
-// bunny 0.075 (0.162). At L = 5 the dino keeps the conformal fit (docs/design.md).
+// bridging node and a coverage max of 0.111 (the conformal chart's fit: 0.341) and the bunny
+// 0.075 (0.162). At L = 5 the dino keeps the conformal fit (docs/design.md).
 TEST(RealMeshFit, ThinProtrusionsAreReachedThroughTheAreaCorrectedChart) {
   struct Case {
     const char* mesh;
-    double max_coverage;  // the conformal chart's fit: 0.363 and 0.162
-    int max_bridging;     // and 74 and 0
+    double max_coverage;  // the conformal chart's fit: 0.341 and 0.162
+    int max_bridging;     // it had 74 on the dino before the fold repair's extra rounds
   };
   for (const Case& c : {Case{"dino.off", 0.2, 73}, Case{"bunny_npm.obj", 0.12, 0}}) {
     const Analysis a = run(c.mesh, 3);
@@ -87,6 +89,34 @@ TEST(RealMeshFit, DinoLegsAreReachedAtLevelFour) {
   EXPECT_EQ(q.folded_nodes, 0);
   EXPECT_LE(q.bridging_nodes, 10);
   EXPECT_LT(q.coverage_max, 0.12);
+
+  // analysis.json shows every fit tried, so a reader sees what the kept one was chosen over.
+  const nlohmann::json model = analysisToJson(a, false)["model"];
+  const std::vector<std::string> methods = {
+      "shrink-wrap", "spherical-parameterization", "area-corrected-spherical-parameterization",
+      "area-corrected-spherical-parameterization-coarse-lloyd"};
+  ASSERT_EQ(model["fit_candidates"].size(), methods.size());
+  for (size_t k = 0; k < methods.size(); ++k) {
+    nlohmann::json c = model["fit_candidates"][k];
+    EXPECT_EQ(c["method"], methods[k]);
+    const bool kept = c["method"] == model["fit_method"];
+    c.erase("method");
+    if (kept) EXPECT_EQ(c.dump(), model["fit"].dump());
+  }
+  EXPECT_GT(model["fit_candidates"][0]["folded_nodes"].get<int>() +
+                model["fit_candidates"][0]["bridging_nodes"].get<int>(),
+            0);  // why the fallback ran
+  EXPECT_GT(model["chart_correction"]["area_distortion_before"].get<double>(), 1e9);
+  EXPECT_LT(model["chart_correction"]["area_distortion_after"].get<double>(), 20.0);
+}
+
+// A mesh the shrink-wrap fits cleanly has one candidate and no chart.
+TEST(Analysis, CleanShrinkWrapFitIsTheOnlyCandidate) {
+  const nlohmann::json model = analysisToJson(run("ycb_006_mustard_bottle.obj", 3), false)["model"];
+  ASSERT_EQ(model["fit_candidates"].size(), 1u);
+  EXPECT_EQ(model["fit_candidates"][0]["method"], "shrink-wrap");
+  EXPECT_EQ(model["fit_method"], "shrink-wrap");
+  EXPECT_TRUE(model["chart_correction"].is_null());
 }
 
 TEST(RealMeshFit, ErrorFallsAsTheLevelRises) {
