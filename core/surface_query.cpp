@@ -131,7 +131,10 @@ SurfaceQuery::SurfaceQuery(const TriangleMesh& mesh) : impl_(std::make_unique<Im
   RTCDevice device = impl_->device;
   impl_->scene = rtcNewScene(device);
   checkEmbree(device, "to create a scene");
-  rtcSetSceneBuildQuality(impl_->scene, RTC_BUILD_QUALITY_HIGH);
+  // Medium, not high: on the 70k-triangle open bunny the high-quality (spatial split) build
+  // took 110-140 ms of an L = 3 analysis and the medium one 25-55 ms, while the fit's queries
+  // ran no slower and every answer stayed the same (queries do not depend on the tree).
+  rtcSetSceneBuildQuality(impl_->scene, RTC_BUILD_QUALITY_MEDIUM);
   const std::unique_ptr<RTCGeometryTy, void (*)(RTCGeometry)> geometry(
       rtcNewGeometry(device, RTC_GEOMETRY_TYPE_TRIANGLE), &rtcReleaseGeometry);
   checkEmbree(device, "to create a geometry");
