@@ -1,8 +1,11 @@
 #include "core/fold_repair.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <limits>
+
+#include "core/max_min_on_disc.h"
 
 namespace dk {
 
@@ -293,6 +296,112 @@ int releaseAsMembrane(const NodeNeighbors& nb, const SurfaceQuery& surface,
   return released;
 }
 
+// Above any cosine: what a bridging neighbour counts as (its normal may disagree with S).
+constexpr double kNoConstraint = 2.0;
+
+// The least cosine among the nodes on S whose normals node i makes (its three neighbours).
+double leastNeighbourCosine(const NodeNeighbors& nb, const SurfaceQuery& surface,
+                            const std::vector<char>& bridging, const Points& x, int i) {
+  double least = kNoConstraint;
+  for (int k = 0; k < 3; ++k)
+    if (!bridging[nb(i, k)])
+      least = std::min(least, evaluate(nb, surface, x, nb(i, k), kOnSurface).cosine);
+  return least;
+}
+
+// One sweep of the untangling over `region` (Gauss-Seidel, in its order): each node whose
+// neighbours' least cosine is below the margin moves, within max_step spacings in its tangent
+// plane, to where that least cosine is largest, as the cosines are to first order (c . N of
+// each neighbour is affine in the node's position); the move, projected back onto S, is kept
+// only if it really raises the least cosine and does not fold the node itself (its surface
+// normal changes with the face it lands on), else it is halved, at most three times.
+void untangleSweep(const NodeNeighbors& nb, const SurfaceQuery& surface,
+                   const std::vector<char>& bridging, const std::vector<int>& region,
+                   const FoldRepairOptions& o, Points& x) {
+  for (int i : region) {
+    if (bridging[i]) continue;
+    const double before = leastNeighbourCosine(nb, surface, bridging, x, i);
+    if (before >= o.margin) continue;
+    const NodeState own = evaluate(nb, surface, x, i, kOnSurface);
+    const Eigen::Vector3d n = own.surface;
+    const Eigen::Vector3d e1 = n.unitOrthogonal(), e2 = n.cross(e1);
+    std::array<double, 3> cosine;
+    std::array<Eigen::Vector2d, 3> slope;
+    for (int k = 0; k < 3; ++k) {
+      const int j = nb(i, k);
+      cosine[k] = kNoConstraint;
+      slope[k].setZero();
+      if (bridging[j]) continue;
+      const NodeState s = evaluate(nb, surface, x, j, kOnSurface);
+      int slot = 0;
+      while (slot < 3 && nb(j, slot) != i) ++slot;
+      const double len = s.normal.norm();
+      cosine[k] = s.cosine;
+      if (slot == 3 || !(len > 0.0)) continue;
+      // Gradient of c . N / |N| in node i's position, |N| held: (x_b - x_c) x c / |N|.
+      const Eigen::Vector3d b = x.row(nb(j, (slot + 1) % 3)), c = x.row(nb(j, (slot + 2) % 3));
+      const Eigen::Vector3d g = (b - c).cross(s.surface) / len;
+      slope[k] = Eigen::Vector2d(g.dot(e1), g.dot(e2));
+    }
+    const double h = spacing(nb, x, i);
+    Eigen::Vector2d move = maxMinOnDisc(cosine, slope, o.max_step * h);
+    const Eigen::Vector3d from = x.row(i);
+    for (int halving = 0; halving < 4 && !move.isZero(); ++halving, move *= 0.5) {
+      const Eigen::Vector3d d = move.x() * e1 + move.y() * e2;
+      Eigen::Vector3d to;
+      if (!projectBack(surface, from + d, n, h, d.norm() + kOnSurface, &to)) continue;
+      x.row(i) = to;
+      if (leastNeighbourCosine(nb, surface, bridging, x, i) > before &&
+          evaluate(nb, surface, x, i, kOnSurface).cosine >= std::min(0.0, own.cosine))
+        break;
+      x.row(i) = from;
+    }
+  }
+}
+
+int countFoldedOnSurface(const NodeNeighbors& nb, const SurfaceQuery& surface,
+                         const std::vector<char>& bridging, const Points& x) {
+  const std::vector<char> folded = foldedOnSurface(nb, surface, bridging, x);
+  return static_cast<int>(std::count(folded.begin(), folded.end(), 1));
+}
+
+// Step 2 of repairFolds: untangling sweeps over the nodes within o.ring hops of a fold, until
+// none is left or o.untangle_patience sweeps in a row clear none, then projection rounds.
+void untangleFolds(const NodeNeighbors& nb, const SurfaceQuery& surface,
+                   const std::vector<char>& bridging, Points& x, const FoldRepairOptions& o,
+                   FoldRepairReport& report) {
+  int fewest = report.folded_after, idle = 0;
+  for (int sweep = 0;
+       sweep < o.untangle_sweeps && report.folded_after > 0 && idle < o.untangle_patience;
+       ++sweep) {
+    untangleSweep(nb, surface, bridging,
+                  regionAround(nb, foldedOnSurface(nb, surface, bridging, x), bridging, o.ring), o,
+                  x);
+    report.folded_after = countFoldedOnSurface(nb, surface, bridging, x);
+    ++report.untangle_sweeps;
+    idle = report.folded_after < fewest ? 0 : idle + 1;
+    fewest = std::min(fewest, report.folded_after);
+  }
+  if (report.folded_after > 0) {
+    const FoldRepairReport again = projectFolds(nb, surface, bridging, x, o);
+    report.rounds += again.rounds;
+    report.folded_after = again.folded_after;
+  }
+}
+
+// Step 3 of repairFolds: each release either puts a region back unfolded or leaves more nodes
+// off the surface, and the rings grow while folds remain.
+void releaseFolds(const NodeNeighbors& nb, const SurfaceQuery& surface, std::vector<char>& bridging,
+                  Points& x, const FoldRepairOptions& o, FoldRepairReport& report) {
+  for (size_t attempt = 0; report.folded_after > 0 && attempt < o.membrane_rings.size();
+       ++attempt) {
+    const std::vector<int> region = regionAround(nb, foldedOnSurface(nb, surface, bridging, x),
+                                                 bridging, o.membrane_rings[attempt]);
+    report.released += releaseAsMembrane(nb, surface, region, o.membrane_sweeps, bridging, x);
+    report.folded_after = countFoldedOnSurface(nb, surface, bridging, x);
+  }
+}
+
 }  // namespace
 
 FoldRepairReport repairFolds(const NodeNeighbors& nb, const SurfaceQuery& surface,
@@ -313,17 +422,30 @@ FoldRepairReport repairFolds(const NodeNeighbors& nb, const SurfaceQuery& surfac
       report.folded_after = 0;
     }
   }
-  // Each release either puts a region back unfolded or leaves more nodes off the surface, and
-  // the rings grow while folds remain.
-  for (size_t attempt = 0; report.folded_after > 0 && attempt < o.membrane_rings.size();
-       ++attempt) {
-    const std::vector<int> region = regionAround(nb, foldedOnSurface(nb, surface, bridging, x),
-                                                 bridging, o.membrane_rings[attempt]);
-    report.released += releaseAsMembrane(nb, surface, region, o.membrane_sweeps, bridging, x);
-    const std::vector<char> folded = foldedOnSurface(nb, surface, bridging, x);
-    report.folded_after = static_cast<int>(std::count(folded.begin(), folded.end(), 1));
+  if (report.folded_after == 0) return report;
+  if (o.untangle_sweeps == 0) {
+    releaseFolds(nb, surface, bridging, x, o, report);
+    return report;
   }
-  return report;
+  // The untangling clears what the rounds leave on most fits (the dino's legs at L = 5: 219
+  // folds to none). Where it does not, the membrane runs both from its result and from the
+  // rounds' one, and the better outcome is kept: from the untangled state the membrane may
+  // leave a fold that it clears from the other.
+  std::vector<char> untangled_bridging = bridging;
+  Points untangled = x;
+  FoldRepairReport from_untangled = report;
+  untangleFolds(nb, surface, untangled_bridging, untangled, o, from_untangled);
+  if (from_untangled.folded_after > 0) {
+    releaseFolds(nb, surface, untangled_bridging, untangled, o, from_untangled);
+    releaseFolds(nb, surface, bridging, x, o, report);
+    const bool better = from_untangled.folded_after < report.folded_after ||
+                        (from_untangled.folded_after == report.folded_after &&
+                         from_untangled.released <= report.released);
+    if (!better) return report;
+  }
+  bridging.swap(untangled_bridging);
+  x.swap(untangled);
+  return from_untangled;
 }
 
 }  // namespace dk

@@ -56,7 +56,7 @@ INSTANTIATE_TEST_SUITE_P(Meshes, RealMeshFit,
 // Thin protrusions that the conformal chart shrinks to specks (the dino's legs and tail, the
 // bunny's ears) are reached through the area-corrected chart: at L = 3 it gives the dino no
 // bridging node and a coverage max of 0.111 (the conformal chart's fit: 0.341) and the bunny
-// 0.075 (0.162). At L = 5 the dino keeps the conformal fit (docs/design.md).
+// 0.075 (0.162).
 TEST(RealMeshFit, ThinProtrusionsAreReachedThroughTheAreaCorrectedChart) {
   struct Case {
     const char* mesh;
@@ -108,6 +108,28 @@ TEST(RealMeshFit, DinoLegsAreReachedAtLevelFour) {
             0);  // why the fallback ran
   EXPECT_GT(model["chart_correction"]["area_distortion_before"].get<double>(), 1e9);
   EXPECT_LT(model["chart_correction"]["area_distortion_after"].get<double>(), 20.0);
+}
+
+// At L = 5 every fit through the corrected chart ended with folds on the dino's legs that the
+// membrane took off the surface, so the conformal fit was kept: 1149 bridging nodes and the legs
+// truncated (coverage max 0.182, worse than at L = 3 and 4). The fold repair's untangling
+// clears those folds: the corrected fit is kept, and the dino's error falls as the level rises.
+TEST(RealMeshFit, DinoLegsAreReachedAtLevelFiveAndItsErrorFallsWithTheLevel) {
+  double previous = 1e9;
+  for (int level = 3; level <= 5; ++level) {
+    const Analysis a = run("dino.off", level);
+    const FitQuality& q = a.model.fit.quality;
+    std::cout << "dino L" << level << ": " << a.model.fit_method << ", folded " << q.folded_nodes
+              << ", bridging " << q.bridging_nodes << ", coverage max " << q.coverage_max
+              << ", mean " << q.coverage_mean << "\n";
+    EXPECT_EQ(a.model.fit_method.rfind("area-corrected-spherical-parameterization", 0), 0u)
+        << "L" << level << ": " << a.model.fit_method;
+    EXPECT_EQ(q.folded_nodes, 0) << "L" << level;
+    EXPECT_LE(q.bridging_nodes, 10) << "L" << level;
+    EXPECT_LT(q.coverage_max, previous) << "L" << level;
+    previous = q.coverage_max;
+  }
+  EXPECT_LT(previous, 0.08);  // measured 0.055 at L = 5
 }
 
 // A mesh the shrink-wrap fits cleanly has one candidate and no chart.

@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cstdio>
 
+#include "core/area_equalization.h"
 #include "core/spherical_fit.h"
 #include "core/spherical_parameterization.h"
 #include "tests/core/test_pipeline.h"
@@ -51,12 +52,14 @@ TEST(FoldRepair, ProjectionRoundsUnfoldPushedNodesOnTheSurface) {
 }
 
 TEST(FoldRepair, MembraneFallbackLeavesNoFoldOnTheSurface) {
-  // No projection rounds: only the membrane fallback works. Released nodes either go back onto
-  // the surface unfolded or stay off it, bridging.
+  // No projection rounds and no untangling: only the membrane fallback works. Released nodes
+  // either go back onto the surface unfolded or stay off it, bridging.
   FoldedSphere s(5);
   std::vector<char> bridging(s.ti.nodeCount(), 0);
   FoldRepairOptions o;
   o.max_rounds = 0;
+  o.extra_rounds = 0;
+  o.untangle_sweeps = 0;
   const FoldRepairReport r = repairFolds(s.ti.neighbors, s.surface, bridging, s.x, o);
   EXPECT_EQ(r.folded_after, 0);
   EXPECT_EQ(s.folds(bridging), 0);
@@ -65,6 +68,23 @@ TEST(FoldRepair, MembraneFallbackLeavesNoFoldOnTheSurface) {
     if (!bridging[i]) {
       ASSERT_LT(s.surface.closestPoint(s.x.row(i).transpose()).distance, 1e-9) << "node " << i;
     }
+}
+
+TEST(FoldRepair, UntanglingAloneUnfoldsPushedNodesOnTheSurface) {
+  FoldedSphere s(5);
+  std::vector<char> bridging(s.ti.nodeCount(), 0);
+  FoldRepairOptions o;
+  o.max_rounds = 0;
+  o.extra_rounds = 0;
+  o.membrane_rings = {};
+  const FoldRepairReport r = repairFolds(s.ti.neighbors, s.surface, bridging, s.x, o);
+  EXPECT_GT(r.folded_before, 0);
+  EXPECT_GT(r.untangle_sweeps, 0);
+  EXPECT_EQ(r.rounds, 0);
+  EXPECT_EQ(r.folded_after, 0);
+  EXPECT_EQ(s.folds(bridging), 0);
+  for (int i = 0; i < s.ti.nodeCount(); ++i)
+    ASSERT_LT(s.surface.closestPoint(s.x.row(i).transpose()).distance, 1e-9) << "node " << i;
 }
 
 TEST(FoldRepair, LeavesAnUnfoldedFitAlone) {
@@ -88,6 +108,7 @@ TEST(FoldRepair, ExtraRoundsClearSlowFoldsWithoutBridging) {
   const SphereChart chart(dino, map.sphere_positions);
   const std::vector<TessellatedSphere> hierarchy = buildTessellatedSphereHierarchy(4);
   SphericalFitOptions o;
+  o.fold_repair.untangle_sweeps = 0;  // which would clear the folds as well
   const FitQuality with = fitThroughSphere(hierarchy, surface, chart, o).quality;
   o.fold_repair.extra_rounds = 0;
   const FitQuality without = fitThroughSphere(hierarchy, surface, chart, o).quality;
@@ -97,6 +118,31 @@ TEST(FoldRepair, ExtraRoundsClearSlowFoldsWithoutBridging) {
   EXPECT_EQ(without.folded_nodes, 0);
   EXPECT_GT(without.bridging_nodes, 100);
   EXPECT_LE(with.bridging_nodes, 10);
+}
+
+// The dino's fit at L = 4 through the area-corrected chart, with Lloyd steps on every level,
+// ends with folds on the sheared cells of the legs that no projection round clears: the
+// membrane then took 563 nodes off the surface and still left 6 folds. The untangling clears
+// them all with every node on the surface.
+TEST(FoldRepair, UntanglingClearsTheFoldsOfTheDinosLegs) {
+  const TriangleMesh dino = test::loadUnitTestMesh("dino.off");
+  const SurfaceQuery surface(dino);
+  SphericalParameterization map = parameterizeOnSphere(dino);
+  ASSERT_TRUE(map.valid) << map.failure;
+  equalizeSphereAreas(dino, map.sphere_positions);
+  const SphereChart chart(dino, map.sphere_positions);
+  const std::vector<TessellatedSphere> hierarchy = buildTessellatedSphereHierarchy(4);
+  SphericalFitOptions o;
+  const FitQuality with = fitThroughSphere(hierarchy, surface, chart, o).quality;
+  o.fold_repair.untangle_sweeps = 0;
+  const FitQuality without = fitThroughSphere(hierarchy, surface, chart, o).quality;
+  std::printf("[ repair ] dino L4 corrected: folded %d -> %d, bridging %d -> %d\n",
+              without.folded_nodes, with.folded_nodes, without.bridging_nodes,
+              with.bridging_nodes);
+  EXPECT_GT(without.folded_nodes + without.bridging_nodes, 100);
+  EXPECT_EQ(with.folded_nodes, 0);
+  EXPECT_LE(with.bridging_nodes, 10);
+  EXPECT_LT(with.coverage_max, without.coverage_max);
 }
 
 }  // namespace
