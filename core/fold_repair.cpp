@@ -338,7 +338,8 @@ void untangleSweep(const NodeNeighbors& nb, const SurfaceQuery& surface,
       const double len = s.normal.norm();
       cosine[k] = s.cosine;
       if (slot == 3 || !(len > 0.0)) continue;
-      // Gradient of c . N / |N| in node i's position, |N| held: (x_b - x_c) x c / |N|.
+      // The gradient of j's cosine in node i's position, |N| held: (x_b - x_c) x s / |N|, with
+      // b and c j's other two neighbours in order and s the surface normal at j.
       const Eigen::Vector3d b = x.row(nb(j, (slot + 1) % 3)), c = x.row(nb(j, (slot + 2) % 3));
       const Eigen::Vector3d g = (b - c).cross(s.surface) / len;
       slope[k] = Eigen::Vector2d(g.dot(e1), g.dot(e2));

@@ -30,6 +30,14 @@ struct FoldedSphere {
       x.row(i) = surface.closestPoint(across).point;
     }
   }
+  // The largest distance to the surface of a node on it (not bridging).
+  double farthestOnSurface(const std::vector<char>& bridging) const {
+    double farthest = 0.0;
+    for (int i = 0; i < ti.nodeCount(); ++i)
+      if (!bridging[i])
+        farthest = std::max(farthest, surface.closestPoint(x.row(i).transpose()).distance);
+    return farthest;
+  }
   int folds(const std::vector<char>& bridging) const {
     const std::vector<char> f = foldedNodes(ti.neighbors, surface, x);
     int count = 0;
@@ -37,6 +45,14 @@ struct FoldedSphere {
     return count;
   }
 };
+
+// Options with no projection round, so that a test sees the later steps alone.
+FoldRepairOptions withoutProjectionRounds() {
+  FoldRepairOptions o;
+  o.max_rounds = 0;
+  o.extra_rounds = 0;
+  return o;
+}
 
 TEST(FoldRepair, ProjectionRoundsUnfoldPushedNodesOnTheSurface) {
   FoldedSphere s(5);
@@ -47,8 +63,7 @@ TEST(FoldRepair, ProjectionRoundsUnfoldPushedNodesOnTheSurface) {
   EXPECT_EQ(r.folded_after, 0);
   EXPECT_EQ(r.released, 0);
   EXPECT_EQ(s.folds(bridging), 0);
-  for (int i = 0; i < s.ti.nodeCount(); ++i)
-    ASSERT_LT(s.surface.closestPoint(s.x.row(i).transpose()).distance, 1e-9) << "node " << i;
+  EXPECT_LT(s.farthestOnSurface(bridging), 1e-9);
 }
 
 TEST(FoldRepair, MembraneFallbackLeavesNoFoldOnTheSurface) {
@@ -56,26 +71,19 @@ TEST(FoldRepair, MembraneFallbackLeavesNoFoldOnTheSurface) {
   // either go back onto the surface unfolded or stay off it, bridging.
   FoldedSphere s(5);
   std::vector<char> bridging(s.ti.nodeCount(), 0);
-  FoldRepairOptions o;
-  o.max_rounds = 0;
-  o.extra_rounds = 0;
+  FoldRepairOptions o = withoutProjectionRounds();
   o.untangle_sweeps = 0;
   const FoldRepairReport r = repairFolds(s.ti.neighbors, s.surface, bridging, s.x, o);
   EXPECT_EQ(r.folded_after, 0);
   EXPECT_EQ(s.folds(bridging), 0);
   EXPECT_EQ(std::count(bridging.begin(), bridging.end(), 1), r.released);
-  for (int i = 0; i < s.ti.nodeCount(); ++i)
-    if (!bridging[i]) {
-      ASSERT_LT(s.surface.closestPoint(s.x.row(i).transpose()).distance, 1e-9) << "node " << i;
-    }
+  EXPECT_LT(s.farthestOnSurface(bridging), 1e-9);
 }
 
 TEST(FoldRepair, UntanglingAloneUnfoldsPushedNodesOnTheSurface) {
   FoldedSphere s(5);
   std::vector<char> bridging(s.ti.nodeCount(), 0);
-  FoldRepairOptions o;
-  o.max_rounds = 0;
-  o.extra_rounds = 0;
+  FoldRepairOptions o = withoutProjectionRounds();
   o.membrane_rings = {};
   const FoldRepairReport r = repairFolds(s.ti.neighbors, s.surface, bridging, s.x, o);
   EXPECT_GT(r.folded_before, 0);
@@ -83,8 +91,7 @@ TEST(FoldRepair, UntanglingAloneUnfoldsPushedNodesOnTheSurface) {
   EXPECT_EQ(r.rounds, 0);
   EXPECT_EQ(r.folded_after, 0);
   EXPECT_EQ(s.folds(bridging), 0);
-  for (int i = 0; i < s.ti.nodeCount(); ++i)
-    ASSERT_LT(s.surface.closestPoint(s.x.row(i).transpose()).distance, 1e-9) << "node " << i;
+  EXPECT_LT(s.farthestOnSurface(bridging), 1e-9);
 }
 
 TEST(FoldRepair, LeavesAnUnfoldedFitAlone) {
