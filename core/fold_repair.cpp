@@ -18,6 +18,15 @@ Eigen::Vector3d rawNormal(const NodeNeighbors& nb, const Points& x, int i) {
   return (b - a).cross(c - a);
 }
 
+// The gradient of s . N_j (N_j node j's raw normal, s fixed) in the position of j's neighbour
+// at `slot`: (x_b - x_c) x s, with b and c j's other two neighbours in CCW order. N_j is affine
+// in each neighbour's position.
+Eigen::Vector3d normalGradient(const NodeNeighbors& nb, const Points& x, int j, int slot,
+                               const Eigen::Vector3d& s) {
+  const Eigen::Vector3d b = x.row(nb(j, (slot + 1) % 3)), c = x.row(nb(j, (slot + 2) % 3));
+  return (b - c).cross(s);
+}
+
 double spacing(const NodeNeighbors& nb, const Points& x, int i) {
   double sum = 0.0;
   for (int k = 0; k < 3; ++k) sum += (x.row(nb(i, k)) - x.row(i)).norm();
@@ -137,8 +146,8 @@ FoldRepairReport projectFolds(const NodeNeighbors& nb, const SurfaceQuery& surfa
     for (int j : region) any = any || violated(j);
     if (!any) break;
     // Each node of the region below the margin asks its movable neighbours for the least
-    // move that lifts its cosine to the margin: c . N is affine in each neighbour's position,
-    // with gradient (x_b - x_c) x N for neighbour a (cyclically), tangent to the surface.
+    // move that lifts its cosine to the margin: c . N is affine in each neighbour's position
+    // (normalGradient, tangent to the surface).
     for (int j : region) {
       move.row(j).setZero();
       count[j] = 0;
@@ -154,8 +163,7 @@ FoldRepairReport projectFolds(const NodeNeighbors& nb, const SurfaceQuery& surfa
       Eigen::Vector3d gradient[3];
       double norm2 = 0.0;
       for (int k = 0; k < 3; ++k) {
-        const Eigen::Vector3d p = x.row(nb(j, (k + 1) % 3)), q = x.row(nb(j, (k + 2) % 3));
-        gradient[k] = (p - q).cross(s.surface);
+        gradient[k] = normalGradient(nb, x, j, k, s.surface);
         if (!fixed[nb(j, k)]) norm2 += gradient[k].squaredNorm();
       }
       // A collapsed ring (zero area) has no direction to grow in by the deficit alone.
@@ -338,10 +346,8 @@ void untangleSweep(const NodeNeighbors& nb, const SurfaceQuery& surface,
       const double len = s.normal.norm();
       cosine[k] = s.cosine;
       if (slot == 3 || !(len > 0.0)) continue;
-      // The gradient of j's cosine in node i's position, |N| held: (x_b - x_c) x s / |N|, with
-      // b and c j's other two neighbours in order and s the surface normal at j.
-      const Eigen::Vector3d b = x.row(nb(j, (slot + 1) % 3)), c = x.row(nb(j, (slot + 2) % 3));
-      const Eigen::Vector3d g = (b - c).cross(s.surface) / len;
+      // The gradient of j's cosine in node i's position, |N| held.
+      const Eigen::Vector3d g = normalGradient(nb, x, j, slot, s.surface) / len;
       slope[k] = Eigen::Vector2d(g.dot(e1), g.dot(e2));
     }
     const double h = spacing(nb, x, i);
