@@ -328,26 +328,32 @@ void untangleSweep(const NodeNeighbors& nb, const SurfaceQuery& surface,
                    const FoldRepairOptions& o, Points& x) {
   for (int i : region) {
     if (bridging[i]) continue;
-    const double before = leastNeighbourCosine(nb, surface, bridging, x, i);
+    // The states of the neighbours on S give both the least cosine and the slopes.
+    std::array<NodeState, 3> state;
+    std::array<double, 3> cosine;
+    double before = kNoConstraint;
+    for (int k = 0; k < 3; ++k) {
+      cosine[k] = kNoConstraint;
+      if (bridging[nb(i, k)]) continue;
+      state[k] = evaluate(nb, surface, x, nb(i, k), kOnSurface);
+      cosine[k] = state[k].cosine;
+      before = std::min(before, cosine[k]);
+    }
     if (before >= o.margin) continue;
     const NodeState own = evaluate(nb, surface, x, i, kOnSurface);
     const Eigen::Vector3d n = own.surface;
     const Eigen::Vector3d e1 = n.unitOrthogonal(), e2 = n.cross(e1);
-    std::array<double, 3> cosine;
     std::array<Eigen::Vector2d, 3> slope;
     for (int k = 0; k < 3; ++k) {
       const int j = nb(i, k);
-      cosine[k] = kNoConstraint;
       slope[k].setZero();
       if (bridging[j]) continue;
-      const NodeState s = evaluate(nb, surface, x, j, kOnSurface);
       int slot = 0;
       while (slot < 3 && nb(j, slot) != i) ++slot;
-      const double len = s.normal.norm();
-      cosine[k] = s.cosine;
+      const double len = state[k].normal.norm();
       if (slot == 3 || !(len > 0.0)) continue;
       // The gradient of j's cosine in node i's position, |N| held.
-      const Eigen::Vector3d g = normalGradient(nb, x, j, slot, s.surface) / len;
+      const Eigen::Vector3d g = normalGradient(nb, x, j, slot, state[k].surface) / len;
       slope[k] = Eigen::Vector2d(g.dot(e1), g.dot(e2));
     }
     const double h = spacing(nb, x, i);
