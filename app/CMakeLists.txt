@@ -8,6 +8,8 @@ target_compile_definitions(dkgrasp_app PUBLIC DKGRASP_VERSION="${PROJECT_VERSION
 target_link_libraries(dkgrasp_app
   PUBLIC dkgrasp_core dkgrasp_mesh_io dkgrasp_render nlohmann_json::nlohmann_json CLI11::CLI11
   PRIVATE OpenMP::OpenMP_CXX dkgrasp_warnings)
+dkgrasp_precompile(dkgrasp_app <Eigen/Core> <Eigen/Geometry> <nlohmann/json.hpp> <CLI/CLI.hpp>
+                   <opencv2/core.hpp> <string> <vector>)
 
 add_executable(dkgrasp main.cpp)
 target_link_libraries(dkgrasp PRIVATE dkgrasp_app dkgrasp_warnings)

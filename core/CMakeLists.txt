@@ -8,6 +8,7 @@ target_include_directories(dkgrasp_mesh_io PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(dkgrasp_mesh_io
   PUBLIC dkgrasp_core
   PRIVATE assimp::assimp dkgrasp_warnings)
+dkgrasp_precompile(dkgrasp_mesh_io <Eigen/Core> <Eigen/Geometry> <string> <vector>)
 
 # One algorithm per file; every other .cpp here belongs to the core library.
 file(GLOB DKGRASP_CORE_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
@@ -19,3 +20,4 @@ target_include_directories(dkgrasp_core PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(dkgrasp_core
   PUBLIC Eigen3::Eigen
   PRIVATE embree nanoflann::nanoflann OpenMP::OpenMP_CXX Qhull::qhull_r dkgrasp_warnings)
+dkgrasp_precompile(dkgrasp_core <Eigen/Core> <Eigen/Geometry> <string> <vector>)

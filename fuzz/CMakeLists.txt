@@ -15,6 +15,9 @@ if(DKGRASP_BUILD_TESTS)
   list(FILTER replay_inputs EXCLUDE REGEX "\\.(md|py)$")
   add_test(NAME FuzzTarget.ReplaysSeedsAndBadInputCorpus
            COMMAND load_analyze_replay --mesh ${replay_inputs})
+  # One OpenMP thread, as every test under ctest -j (tests/test_properties.cmake).
+  set_tests_properties(FuzzTarget.ReplaysSeedsAndBadInputCorpus PROPERTIES
+                       ENVIRONMENT "OMP_NUM_THREADS=1;OMP_WAIT_POLICY=passive")
 endif()
 
 if(DKGRASP_BUILD_FUZZERS)

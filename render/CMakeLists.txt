@@ -62,6 +62,7 @@ target_include_directories(dkgrasp_render PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(dkgrasp_render
   PUBLIC Eigen3::Eigen dkgrasp_opencv
   PRIVATE ${DKGRASP_GL_LIBRARIES} Freetype::Freetype PkgConfig::DKGRASP_WEBP dkgrasp_warnings)
+dkgrasp_precompile(dkgrasp_render <Eigen/Core> <Eigen/Geometry> <opencv2/core.hpp> <string> <vector>)
 if(DKGRASP_OSMESA_FOUND)
   target_compile_definitions(dkgrasp_render PRIVATE DKGRASP_HAVE_OSMESA=1)
 endif()

@@ -5,7 +5,7 @@
 set -euo pipefail
 
 packages=(
-  build-essential cmake pkg-config python3
+  build-essential cmake ninja-build pkg-config python3
   libeigen3-dev libassimp-dev libembree-dev libnanoflann-dev
   libqhull-dev nlohmann-json3-dev libcli11-dev googletest libgtest-dev libbenchmark-dev
   # Off-screen GL: OSMesa (Mesa <= 25.0) and EGL surfaceless with Mesa's llvmpipe.

@@ -2,6 +2,7 @@
 #include "app/analysis.h"
 
 #include <gtest/gtest.h>
+#include <omp.h>
 
 #include <cmath>
 #include <filesystem>
@@ -295,6 +296,23 @@ TEST(Analysis, SameInputGivesTheSameJson) {
   };
   const Analysis a = run("duck.obj", 3), b = run("duck.obj", 3);
   EXPECT_EQ(strip(analysisToJson(a, true)), strip(analysisToJson(b, true)));
+}
+
+// The parallel loops (the fit, its fold repair and spherical fallback, the votes, ε) give the
+// same bits on one thread as on two. ctest gives every test one thread, so this test is also
+// where both suites run those loops on two.
+TEST(Analysis, SameJsonOnOneAndOnTwoThreads) {
+  auto json = [](const char* mesh, int threads) {
+    omp_set_num_threads(threads);
+    nlohmann::json j = analysisToJson(run(mesh, 3), true);
+    j.erase("timings_ms");
+    j["search"].erase("ms");
+    return j.dump();
+  };
+  // The shrink-wrap (mustard) and the spherical fallback with its area correction (bunny_npm).
+  for (const char* mesh : {"ycb_006_mustard_bottle.obj", "bunny_npm.obj"})
+    EXPECT_EQ(json(mesh, 1), json(mesh, 2)) << mesh;
+  omp_set_num_threads(1);
 }
 
 TEST(Analysis, MaxOpeningRejectsWiderPairs) {
