@@ -16,6 +16,7 @@ option(DKGRASP_BUILD_FUZZERS "Build the libFuzzer targets in fuzz/ (clang only; 
 list(APPEND CMAKE_MODULE_PATH ${CMAKE_CURRENT_SOURCE_DIR}/cmake)
 include(Warnings)  # defines dkgrasp_warnings (interface target every target links)
 include(PrecompiledHeaders)  # dkgrasp_precompile(target headers...)
+include(Stages)  # dkgrasp_add_stage(target ...): one library per stage folder
 
 if(DKGRASP_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)

@@ -1,15 +1,19 @@
-# app/: the command line. Joins core results and the renderer into files.
-file(GLOB DKGRASP_APP_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
-list(REMOVE_ITEM DKGRASP_APP_SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/main.cpp)
-add_library(dkgrasp_app STATIC ${DKGRASP_APP_SOURCES})
-target_include_directories(dkgrasp_app PUBLIC ${PROJECT_SOURCE_DIR})
-target_compile_definitions(dkgrasp_app PUBLIC DKGRASP_VERSION="${PROJECT_VERSION}"
-                                              DKGRASP_SAMPLES_DIR="${PROJECT_SOURCE_DIR}/samples")
-target_link_libraries(dkgrasp_app
-  PUBLIC dkgrasp_core dkgrasp_mesh_io dkgrasp_render nlohmann_json::nlohmann_json CLI11::CLI11
-  PRIVATE OpenMP::OpenMP_CXX dkgrasp_warnings)
-dkgrasp_precompile(dkgrasp_app <Eigen/Core> <Eigen/Geometry> <nlohmann/json.hpp> <CLI/CLI.hpp>
-                   <opencv2/core.hpp> <string> <vector>)
+# app/: the command line. Joins core results and the renderer into files. Its stages:
+# pipeline (the analysis of one object) -> files (what is written and read) -> jobs (workers,
+# encoder thread, progress) -> figures (scenes, panels, sheets, turntables) -> report (many
+# objects' pages) -> commands (one file per subcommand).
+set(DKGRASP_APP_PRECOMPILE <Eigen/Core> <Eigen/Geometry> <nlohmann/json.hpp> <string> <vector>)
+add_subdirectory(pipeline)
+add_subdirectory(files)
+add_subdirectory(jobs)
+add_subdirectory(figures)
+add_subdirectory(report)
+add_subdirectory(commands)
+
+# All of app/, for the binary, the benchmarks and the fuzz target.
+add_library(dkgrasp_app INTERFACE)
+target_link_libraries(dkgrasp_app INTERFACE dkgrasp_pipeline dkgrasp_files dkgrasp_jobs
+                                            dkgrasp_figures dkgrasp_report dkgrasp_commands)
 
 add_executable(dkgrasp main.cpp)
-target_link_libraries(dkgrasp PRIVATE dkgrasp_app dkgrasp_warnings)
+target_link_libraries(dkgrasp PRIVATE dkgrasp_commands dkgrasp_warnings)

@@ -1,4 +1,4 @@
 // dkgrasp: the command line. Everything happens in runCli so that tests can call it.
-#include "app/cli.h"
+#include "app/commands/cli.h"
 
 int main(int argc, char** argv) { return dk::runCli(argc, argv); }

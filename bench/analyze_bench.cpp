@@ -8,7 +8,7 @@
 #include <map>
 #include <string>
 
-#include "app/analysis.h"
+#include "app/pipeline/analysis.h"
 
 namespace {
 

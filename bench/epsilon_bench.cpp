@@ -11,11 +11,11 @@
 #include <string>
 #include <vector>
 
-#include "core/mesh_loading.h"
-#include "core/mesh_topology.h"
-#include "core/normalization.h"
-#include "core/pair_epsilon.h"
-#include "core/surface_samples.h"
+#include "core/io/mesh_loading.h"
+#include "core/mesh/mesh_topology.h"
+#include "core/mesh/normalization.h"
+#include "core/mesh/surface_samples.h"
+#include "core/quality/pair_epsilon.h"
 
 namespace {
 

@@ -13,9 +13,9 @@
 
 #include <string>
 
-#include "core/mesh_loading.h"
-#include "core/mesh_repair.h"
-#include "core/mesh_topology.h"
+#include "core/io/mesh_loading.h"
+#include "core/mesh/mesh_repair.h"
+#include "core/mesh/mesh_topology.h"
 
 namespace {
 

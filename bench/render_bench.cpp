@@ -6,12 +6,12 @@
 #include <cmath>
 #include <opencv2/core.hpp>
 
-#include "render/camera.h"
-#include "render/colormaps.h"
-#include "render/gl_context.h"
-#include "render/image_io.h"
-#include "render/renderer.h"
-#include "render/scene.h"
+#include "render/gl/gl_context.h"
+#include "render/gl/renderer.h"
+#include "render/image/image_io.h"
+#include "render/scene/camera.h"
+#include "render/scene/colormaps.h"
+#include "render/scene/scene.h"
 
 namespace {
 

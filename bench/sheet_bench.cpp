@@ -6,10 +6,10 @@
 #include <chrono>
 #include <memory>
 
-#include "app/analysis.h"
-#include "app/figure_scenes.h"
-#include "app/figure_sheet.h"
-#include "render/image_io.h"
+#include "app/figures/figure_scenes.h"
+#include "app/figures/figure_sheet.h"
+#include "app/pipeline/analysis.h"
+#include "render/image/image_io.h"
 
 namespace {
 

@@ -10,9 +10,9 @@
 #include <filesystem>
 #include <memory>
 
-#include "app/analysis.h"
-#include "app/figure_sheet.h"
-#include "app/turntable.h"
+#include "app/figures/figure_sheet.h"
+#include "app/figures/turntable.h"
+#include "app/pipeline/analysis.h"
 
 namespace {
 

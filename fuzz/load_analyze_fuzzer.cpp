@@ -16,11 +16,11 @@
 #include <fstream>
 #include <string>
 
-#include "app/analysis.h"
-#include "app/analysis_json.h"
-#include "app/model_ply.h"
+#include "app/files/analysis_json.h"
+#include "app/files/model_ply.h"
+#include "app/pipeline/analysis.h"
 #include "core/errors.h"
-#include "core/implosion.h"
+#include "core/model/implosion.h"
 
 namespace {
 

@@ -13,7 +13,7 @@ packages=(
   # Images and video without Qt: libopencv-dev would drag in Qt5 and VTK (~1 GB).
   libopencv-core-dev libopencv-imgproc-dev libopencv-imgcodecs-dev libopencv-videoio-dev
   libwebp-dev libfreetype-dev fonts-dejavu-core
-  # The report pages are tested in a real browser (tests/app/report_browser_test.cpp).
+  # The report pages are tested in a real browser (tests/app/report/report_browser_test.cpp).
   chromium
 )
 if [ "${1:-}" = fuzz ]; then

@@ -14,7 +14,7 @@
 set(dkgrasp_slow_tests
   "^AreaEqualization\\.BringsTheDinoChartCloseToEquiarealWithoutInvertingATriangle$"
   "^FoldRepair\\.UntanglingClearsTheFoldsOfTheDinosLegs$"
-  "^Meshes/RealMeshFit\\.HasNoFoldedNodeAndSmallMeanDistance/dino$"
+  "^Meshes/RealMeshFit\\.HasNoFoldedNodeAndSmallMeanDistance/dino( |$)"
   "^RealMeshFit\\.DinoLegsAreReachedAtLevelFour$"
   "^RealMeshFit\\.DinoLegsAreReachedAtLevelFiveAndItsErrorFallsWithTheLevel$"
   "^RealMeshFit\\.ThinProtrusionsAreReachedThroughTheAreaCorrectedChart$"

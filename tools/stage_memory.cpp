@@ -1,18 +1,18 @@
 // Peak resident memory of each stage of `dkgrasp analyze` (docs/robustness.md): the pipeline of
-// app/analysis.cpp run stage by stage, the kernel's high-water mark (VmHWM) reset between
+// app/pipeline/analysis.cpp run stage by stage, the kernel's high-water mark (VmHWM) reset between
 // stages by writing 5 to /proc/self/clear_refs, so each line is that stage's own peak.
 // Build: cmake --build build --target stage_memory. Usage: build/tools/stage_memory MESH [LEVEL]
 #include <fstream>
 #include <iostream>
 #include <string>
 
-#include "core/grasp_synthesis.h"
-#include "core/mesh_loading.h"
-#include "core/mesh_repair.h"
-#include "core/mesh_topology.h"
-#include "core/mws_model.h"
-#include "core/normalization.h"
-#include "core/surface_query.h"
+#include "core/grasp/grasp_synthesis.h"
+#include "core/io/mesh_loading.h"
+#include "core/mesh/mesh_repair.h"
+#include "core/mesh/mesh_topology.h"
+#include "core/mesh/normalization.h"
+#include "core/mesh/surface_query.h"
+#include "core/model/mws_model.h"
 
 namespace {
 

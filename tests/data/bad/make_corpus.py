@@ -4,7 +4,7 @@
 Deterministic: running it again rewrites the same bytes. Standard library only.
   python3 tests/data/bad/make_corpus.py
 Files that must be big (the 2-million-triangle STL) or that cannot be committed (a directory,
-an unreadable file) are made at test time by tests/app/bad_input_test.cpp instead.
+an unreadable file) are made at test time by tests/app/commands/bad_input_test.cpp instead.
 """
 import math
 import os

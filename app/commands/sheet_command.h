@@ -1,0 +1,34 @@
+// `dkgrasp sheet MESH [-o DIR] [--size PX] [--level L] [--candidates K]`: the analysis, its
+// figures (DIR/sheet.png, DIR/panels/NN-name.png, DIR/candidates/rank-NN.png) and analysis.json.
+#pragma once
+
+#include <CLI/CLI.hpp>
+#include <filesystem>
+#include <functional>
+#include <string>
+
+#include "app/figures/figure_sheet.h"
+#include "app/pipeline/analysis.h"
+
+namespace dk {
+
+/// What `sheet` (and `run`) draw and where.
+struct SheetCommandOptions {
+  SheetOptions sheet;             ///< the analysis and its figures
+  std::filesystem::path out_dir;  ///< empty: defaultOutputDir(mesh)
+};
+
+/// Registers -o (into `out_dir`), --size, --candidates, --up, --no-timings, --per-node and the
+/// analysis flags.
+void addSheetFlags(CLI::App& command, SheetOptions& options, std::filesystem::path& out_dir);
+
+/// Validates everything, analyses the mesh, draws and encodes every image in memory, and only
+/// then writes DIR/analysis.json, DIR/model.ply and the images (each atomically), so a failure
+/// leaves no partial output. Prints the sheet's path. Throws UsageError, InputError,
+/// OutputError, or std::runtime_error when no GL context can be made.
+int runSheet(const SheetCommandOptions& options);
+
+/// Registers `sheet` on `app`; `run` is set to the command's action.
+void addSheetCommand(CLI::App& app, std::function<int()>& run);
+
+}  // namespace dk

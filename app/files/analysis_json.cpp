@@ -1,0 +1,256 @@
+#include "app/files/analysis_json.h"
+
+#include <cmath>
+
+namespace dk {
+
+namespace {
+
+using nlohmann::json;
+
+json vec3(const Eigen::Vector3d& v) { return json::array({v.x(), v.y(), v.z()}); }
+
+// JSON has no NaN or Inf; a non-finite value would be a bug upstream, so write null and let
+// the checker complain rather than emit an unreadable file.
+json number(double v) { return std::isfinite(v) ? json(v) : json(nullptr); }
+
+json inputJson(const Analysis& a) {
+  const MeshTopology& t = a.topology;
+  json j;
+  j["path"] = a.mesh_path;
+  j["format"] = a.load.format;
+  j["vertices"] = a.mesh_input.vertexCount();
+  j["triangles"] = a.mesh_input.triangleCount();
+  j["file_vertices"] = a.load.file_vertices;
+  j["file_faces"] = a.load.file_faces;
+  j["components"] = t.components;
+  j["watertight"] = t.watertight;
+  j["genus"] = t.genus ? json(*t.genus) : json(nullptr);
+  j["boundary_edges"] = t.boundary_edges;
+  j["boundary_loops"] = t.boundary_loops;
+  j["non_manifold_edges"] = t.non_manifold_edges;
+  j["repairs"] = {{"meshes_merged", a.load.meshes_merged},
+                  {"polygons_triangulated", a.load.polygons_triangulated},
+                  {"vertices_welded", a.load.vertices_welded},
+                  {"unused_vertices_removed", a.load.unused_vertices_removed},
+                  {"degenerate_faces_dropped", a.load.degenerate_faces_dropped},
+                  {"duplicate_faces_dropped", a.load.duplicate_faces_dropped},
+                  {"fin_faces_dropped", a.load.fin_faces_dropped},
+                  {"faces_flipped", a.orientation.faces_flipped}};
+  j["notes"] = a.load.notes;
+  j["warnings"] = a.warnings;
+  return j;
+}
+
+json fitQualityJson(const FitQuality& q) {
+  return {{"mean_distance", number(q.mean_distance)},
+          {"max_distance", number(q.max_distance)},
+          {"coverage_mean_distance", number(q.coverage_mean)},
+          {"coverage_max_distance", number(q.coverage_max)},
+          {"folded_nodes", q.folded_nodes},
+          {"bridging_nodes", q.bridging_nodes},
+          {"spacing_mean", number(q.spacing_mean)},
+          {"spacing_spread", number(q.spacing_spread)},
+          {"iterations", q.iterations},
+          {"frame", "unit"}};
+}
+
+json modelJson(const Analysis& a) {
+  json candidates = json::array();
+  for (const FitCandidate& c : a.model.fit_candidates) {
+    json entry = fitQualityJson(c.quality);
+    entry["method"] = c.method;
+    candidates.push_back(entry);
+  }
+  json chart = nullptr;
+  if (const auto& r = a.model.chart_correction)
+    chart = {{"area_distortion_before", number(r->distortion_before)},
+             {"area_distortion_after", number(r->distortion_after)},
+             {"sweeps", r->sweeps},
+             {"updates", r->updates}};
+  return {{"level", a.model.sphere.level},
+          {"fit_method", a.model.fit_method},
+          {"nodes", a.model.nodeCount()},
+          {"patches", a.model.sphere.patchCount()},
+          {"fit", fitQualityJson(a.model.fit.quality)},
+          {"fit_candidates", candidates},
+          {"chart_correction", chart}};
+}
+
+json epsilonParametersJson(const Analysis& a) {
+  const EpsilonOptions& e = a.epsilon_options;
+  return {{"metric", "ferrari-canny-L1"},
+          {"contacts", "soft-finger"},
+          {"mu", e.mu},
+          {"torsion", e.torsion},
+          {"cone_edges", e.cone_edges},
+          {"surface", "input mesh: nearest point to each contact, its face normal"},
+          {"reference", "normalization.centroid"},
+          {"r_max", a.normalization.lengthToInput(a.wrench_frame.r_max)},
+          {"zero_below", kEpsilonZero}};
+}
+
+}  // namespace
+
+json parametersToJson(const Analysis& a) {
+  const GraspOptions& g = a.grasp_options;
+  const double to_input = 1.0 / a.normalization.scale;
+  auto input_length = [&](double unit) {
+    return unit >= 1e299 ? json(nullptr) : json(unit * to_input);
+  };
+  return {{"level", a.model.sphere.level},
+          {"max_cone_order", a.model.cone_curvature.cols()},
+          {"lambda_dk_fraction", g.kernels.lambda_fraction},
+          {"lambda_dk_votes", g.kernels.lambda_fraction * a.model.nodeCount()},
+          {"kernel_min_voted_nodes", g.kernels.min_voted_nodes},
+          {"a", g.quality.a},
+          {"b", g.quality.b},
+          {"c", g.quality.c},
+          {"mu", g.quality.mu},
+          {"friction_half_angle", frictionHalfAngle(g.quality)},
+          {"tau", g.quality.strict_antipodal ? "strict" : "paper"},
+          {"chi", g.quality.chi_literal_max ? "literal-max" : "largest-magnitude"},
+          {"lambda_factor", g.quality.lambda_exponential ? "exp" : "one-minus-square"},
+          {"top_k", g.search.top_k},
+          {"per_kernel_pair", g.search.per_kernel_pair},
+          {"exhaustive", g.search.exhaustive},
+          {"max_opening", input_length(g.search.max_width)},
+          {"finger_width", g.gripper.width * to_input},
+          {"finger_depth", g.gripper.depth * to_input},
+          {"contact_normals", "tr-node"},
+          {"kernel_normal_for_angles", "normal_refined"},
+          {"epsilon", epsilonParametersJson(a)},
+          {"units", "input for positions and widths; unit frame for lambda and rho"}};
+}
+
+json pairQualityToJson(const PairQuality& quality) {
+  const PairFeatures& x = quality.features;
+  const PairFactors& F = quality.factors;
+  return {{"features",
+           {{"tau", x.tau},
+            {"sigma", x.sigma},
+            {"alpha", x.alpha},
+            {"lambda", x.lambda},
+            {"chi", x.chi},
+            {"rho", x.rho}}},
+          {"factors",
+           {{"F_tau", F.tau},
+            {"F_sigma", F.sigma},
+            {"F_alpha", F.alpha},
+            {"F_lambda", F.lambda},
+            {"F_chi", F.chi},
+            {"F_rho", F.rho}}}};
+}
+
+namespace {
+
+json kernelsJson(const Analysis& a) {
+  json list = json::array();
+  for (const DirectionKernel& k : a.grasps.snr.kernels)
+    list.push_back({{"id", k.id},
+                    {"patch", k.patch},
+                    {"votes", k.votes},
+                    {"amplitude_percent", k.amplitude_percent},
+                    {"normal", vec3(k.normal)},
+                    {"normal_refined", vec3(k.normal_refined)},
+                    {"ti_nodes", k.ti_nodes},
+                    {"region_nodes", static_cast<int>(k.region.size())}});
+  return list;
+}
+
+json graspJson(const Analysis& a, const Grasp& g, int rank) {
+  const GraspField& f = a.grasps.field;
+  const Eigen::Vector3d p = f.positions.row(g.p), q = f.positions.row(g.q);
+  const auto epsilon = a.epsilon.find({g.p, g.q});
+  json quality = pairQualityToJson(g.quality);
+  return {{"rank", rank},
+          {"quality", g.quality.quality},
+          {"epsilon", epsilon != a.epsilon.end() ? number(epsilon->second) : json(nullptr)},
+          {"p", vec3(a.normalization.toInput(p))},
+          {"q", vec3(a.normalization.toInput(q))},
+          {"normal_p", vec3(f.normals.row(g.p).transpose())},
+          {"normal_q", vec3(f.normals.row(g.q).transpose())},
+          {"nodes", {g.p, g.q}},
+          {"kernels", {f.kernel[g.p], f.kernel[g.q]}},
+          {"width", a.normalization.lengthToInput((q - p).norm())},
+          {"features", std::move(quality["features"])},
+          {"factors", std::move(quality["factors"])}};
+}
+
+json graspsJson(const Analysis& a, const std::vector<Grasp>& grasps) {
+  json list = json::array();
+  for (size_t r = 0; r < grasps.size(); ++r)
+    list.push_back(graspJson(a, grasps[r], static_cast<int>(r) + 1));
+  return list;
+}
+
+json searchJson(const Analysis& a) {
+  const SearchResult& s = a.grasps.search;
+  return {{"pairs_total", s.pairs_total},
+          {"pairs_evaluated", s.pairs_evaluated},
+          {"pairs_tested", s.pairs_tested},
+          {"cluster_pairs", s.cluster_pairs},
+          {"exhaustive", s.exhaustive},
+          {"ms", a.grasps.timings.search_ms},
+          {"evaluated_fraction",
+           s.pairs_total > 0 ? static_cast<double>(s.pairs_evaluated) / s.pairs_total : 0.0}};
+}
+
+json perNodeJson(const Analysis& a) {
+  const MwsModel& m = a.model;
+  json position = json::array(), normal = json::array(), distance = json::array(),
+       bridging = json::array(), folded = json::array();
+  for (int i = 0; i < m.nodeCount(); ++i) {
+    position.push_back(vec3(a.normalization.toInput(m.positions().row(i).transpose())));
+    normal.push_back(vec3(m.normals.row(i).transpose()));
+    distance.push_back(number(a.normalization.lengthToInput(m.fit.node_distance[i])));
+    bridging.push_back(m.fit.bridging[i] != 0);
+    folded.push_back(m.fit.folded[i] != 0);
+  }
+  json cc = json::object();
+  for (int j = 0; j < m.cone_curvature.cols(); ++j) {
+    json column = json::array();
+    for (int i = 0; i < m.nodeCount(); ++i) column.push_back(number(m.cone_curvature(i, j)));
+    cc[std::to_string(j + 1)] = std::move(column);
+  }
+  const GraspSynthesis& g = a.grasps;
+  return {{"position", position},
+          {"normal", normal},
+          {"fit_distance", distance},
+          {"bridging", bridging},
+          {"folded", folded},
+          {"cone_curvature", cc},
+          {"kernel", g.snr.node_kernel},
+          {"votes", g.snr.votes},
+          {"vote", g.snr.node_vote},
+          {"complete_wave_fronts", g.safety.complete_order},
+          {"safety_distance", g.safety.rho}};
+}
+
+}  // namespace
+
+nlohmann::json analysisToJson(const Analysis& a, bool per_node) {
+  json j;
+  j["schema"] = "dkgrasp.analysis/1";
+  j["input"] = inputJson(a);
+  j["normalization"] = {{"centroid", vec3(a.normalization.centroid)},
+                        {"scale", a.normalization.scale}};
+  j["model"] = modelJson(a);
+  j["parameters"] = parametersToJson(a);
+  j["direction_kernels"] = kernelsJson(a);
+  j["grasps"] = graspsJson(a, a.grasps.search.top);
+  json pairs = json::array();
+  for (const KernelPairGrasps& kp : a.grasps.search.kernel_pairs)
+    pairs.push_back({{"kernels", {kp.a, kp.b}}, {"grasps", graspsJson(a, kp.grasps)}});
+  j["kernel_pairs"] = pairs;
+  j["search"] = searchJson(a);
+  if (per_node) j["per_node"] = perNodeJson(a);
+  json timings = json::object();
+  for (const auto& [stage, ms] : a.timings_ms) timings[stage] = ms;
+  j["timings_ms"] = timings;
+  return j;
+}
+
+std::string dumpJson(const nlohmann::json& json) { return json.dump(2) + "\n"; }
+
+}  // namespace dk

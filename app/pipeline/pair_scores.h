@@ -1,0 +1,27 @@
+// Scores for contact pairs found elsewhere: the paper's features and F at the nearest TR
+// nodes, and the Ferrari–Canny ε at the given points on the input surface.
+#pragma once
+
+#include <vector>
+
+#include "app/pipeline/analysis.h"
+#include "app/pipeline/contact_pair.h"
+
+namespace dk {
+
+/// What `score` says of one pair. Unit frame unless named.
+struct PairScore {
+  ContactPair pair;                                 ///< as given, input frame
+  int node_p = 0, node_q = 0;                       ///< the TR nodes nearest to p and to q
+  double node_distance_p = 0, node_distance_q = 0;  ///< |p - node_p|, |q - node_q|
+  PairQuality quality;                              ///< features, factors and F of (node_p, node_q)
+  Contact contact_p, contact_q;  ///< the fingers on the input surface, where ε puts them
+  double epsilon = 0;            ///< Ferrari–Canny ε of the fingers at p and q
+};
+
+/// Scores every pair on the analysed object (its TR, kernels and input surface). Pairs are
+/// independent and scored in parallel; the result does not depend on the thread count.
+std::vector<PairScore> scoreContactPairs(const Analysis& analysis,
+                                         const std::vector<ContactPair>& pairs);
+
+}  // namespace dk

@@ -1,0 +1,40 @@
+#include "app/report/object_turntable.h"
+
+#include "app/figures/turntable.h"
+#include "core/errors.h"
+
+namespace dk {
+
+namespace {
+
+TurntableOptions turntableOptions(const ObjectTurntableOptions& o, const std::string& up_axis) {
+  TurntableOptions t;
+  t.frames = o.frames;
+  t.size = o.size;
+  t.layers = o.layers;
+  t.up_axis = up_axis;
+  t.quiet = true;  // many objects, maybe in parallel: the report logs per object instead
+  return t;
+}
+
+}  // namespace
+
+void validate(const ObjectTurntableOptions& o) {
+  if (o.frames < 0) throw UsageError("--turntable-frames must be >= 0 (0: no turntable)");
+  if (o.frames == 0) return;
+  try {
+    validate(turntableOptions(o, "z"));
+  } catch (const UsageError& e) {
+    // The turntable names its own flags (--frames, --size, --layers); say which ones here.
+    throw UsageError(std::string("--turntable-*: ") + e.what());
+  }
+}
+
+void writeObjectTurntable(const Analysis& analysis, const ObjectTurntableOptions& o,
+                          const std::string& up_axis, FigureRenderer& renderer,
+                          const std::filesystem::path& dir) {
+  if (o.frames == 0) return;
+  writeTurntable(analysis, turntableOptions(o, up_axis), renderer, dir);
+}
+
+}  // namespace dk

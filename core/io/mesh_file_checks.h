@@ -1,0 +1,33 @@
+// Checks of STL, OFF and PLY files before assimp reads them: assimp believes their headers and
+// counts, and returns a wrong mesh or a vague message when they lie. Each check either throws
+// an InputError that says what is wrong, or says how to read the file.
+#pragma once
+
+#include <cstdint>
+#include <optional>
+#include <string>
+
+#include "core/io/mesh_loading.h"
+
+namespace dk::mesh_io {
+
+// What to hand to assimp: the file itself, or a repaired copy in memory.
+struct AssimpInput {
+  std::optional<std::string> memory;  // when set, read this instead of the file
+  std::string hint;                   // format hint for reading from memory
+  /// Set for a binary STL, with the facet count its header gives: read by readBinaryStl.
+  std::optional<std::uint32_t> binary_stl_facets;
+};
+
+/// Tells binary from ASCII STL and checks the counts; a binary STL is read by readBinaryStl.
+/// Warnings (padding after the last facet) go to `report`.
+AssimpInput checkStl(const std::string& path, std::uintmax_t size, const LoadOptions& options,
+                     LoadReport& report);
+
+/// Checks an OFF file and hands it on as a plain OFF without comments.
+AssimpInput checkOff(const std::string& path, const LoadOptions& options);
+
+/// Walks a PLY file's data against its header's counts and types.
+AssimpInput checkPly(const std::string& path, std::uintmax_t size, const LoadOptions& options);
+
+}  // namespace dk::mesh_io

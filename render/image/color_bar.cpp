@@ -1,0 +1,183 @@
+#include "render/image/color_bar.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <opencv2/imgproc.hpp>
+#include <stdexcept>
+
+#include "render/image/bgr_color.h"
+
+namespace dk::render {
+
+namespace {
+
+double tickStep(const std::vector<double>& ticks, double min, double max) {
+  return ticks.size() > 1 ? ticks[1] - ticks[0] : std::max(std::abs(max - min), 1e-12);
+}
+
+}  // namespace
+
+double scaledTextSize(const cv::Size& image, double fraction, double minimum) {
+  return std::max(minimum, std::round(fraction * std::min(image.width, image.height)));
+}
+
+std::vector<double> niceTicks(double min, double max, int target) {
+  std::vector<double> ticks;
+  if (!(max > min) || !std::isfinite(min) || !std::isfinite(max)) return ticks;
+  target = std::max(2, target);
+  // Steps of m * 10^e for m in {1, 2, 2.5, 5}, around the step that would give `target` ticks;
+  // the one whose tick count inside [min, max] is nearest the target wins (ties: more ticks).
+  // m is kept as an integer of tenths and values as integer multiples divided by an exact power
+  // of ten, so that 0.6 comes out as 0.6 and not 0.6000000000000001.
+  const int baseExponent = static_cast<int>(std::floor(std::log10((max - min) / target)));
+  long bestCount = -1;
+  for (int exponent = baseExponent - 1; exponent <= baseExponent + 1; ++exponent) {
+    for (int tenths : {10, 20, 25, 50}) {
+      const int e = exponent - 1;  // step = tenths * 10^e
+      const double scale = std::pow(10.0, std::abs(e));
+      auto value = [&](double i) { return e < 0 ? i * tenths / scale : i * tenths * scale; };
+      const double step = value(1.0);
+      const double tolerance = 1e-9 * step;
+      const double first = std::ceil((min - tolerance) / step);
+      const double last = std::floor((max + tolerance) / step);
+      const long count = static_cast<long>(last - first) + 1;
+      const bool better =
+          bestCount < 0 || std::abs(count - target) < std::abs(bestCount - target) ||
+          (std::abs(count - target) == std::abs(bestCount - target) && count > bestCount);
+      if (count < 2 || !better) continue;
+      bestCount = count;
+      ticks.clear();
+      for (double i = first; i <= last; i += 1.0) {
+        const double v = value(i);
+        ticks.push_back(v == 0.0 ? 0.0 : v);  // no "-0"
+      }
+    }
+  }
+  return ticks;
+}
+
+std::string formatTick(double value, double step) {
+  char buffer[64];
+  const double magnitude = std::max(std::abs(value), std::abs(step));
+  if (magnitude >= 1e5 || (step > 0.0 && step < 1e-3)) {
+    std::snprintf(buffer, sizeof buffer, "%.3g", std::abs(value));
+  } else {
+    // As many decimals as the step has (0.25 needs two, 0.2 one), so labels line up.
+    int decimals = 0;
+    while (decimals < 6 && step > 0.0) {
+      const double scaled = step * std::pow(10.0, decimals);
+      if (std::abs(scaled - std::round(scaled)) < 1e-6 * scaled) break;
+      ++decimals;
+    }
+    std::snprintf(buffer, sizeof buffer, "%.*f", decimals, std::abs(value));
+  }
+  std::string text = buffer;
+  // U+2212 MINUS SIGN: a hyphen is too short next to digits.
+  if (value < 0.0 && text.find_first_not_of("0.") != std::string::npos) text = "\u2212" + text;
+  return text;
+}
+
+void drawColorBar(cv::Mat& image, const cv::Rect& region, const ColorBarOptions& options,
+                  TextRenderer& text) {
+  if (image.type() != CV_8UC3) throw std::invalid_argument("color bar: need a CV_8UC3 image");
+  if (region.width <= 0 || region.height <= 0) {
+    throw std::invalid_argument("color bar: empty region");
+  }
+  if (!(options.range.max > options.range.min)) {
+    throw std::invalid_argument("color bar: range needs min < max");
+  }
+  const double size =
+      options.textSizePx > 0.0 ? options.textSizePx : scaledTextSize(image.size(), 0.025, 10.0);
+  // Everything is drawn onto a view of the region, so nothing spills outside it.
+  const cv::Rect clipped = region & cv::Rect(0, 0, image.cols, image.rows);
+  if (clipped.empty()) return;
+  cv::Mat canvas = image(region & cv::Rect(0, 0, image.cols, image.rows));
+  const cv::Point shift = region.tl() - clipped.tl();  // region origin in canvas coordinates
+
+  TextStyle labelStyle;
+  labelStyle.sizePx = size;
+  labelStyle.color = options.textColor;
+  TextStyle tickStyle = labelStyle;
+  tickStyle.sizePx = 0.85 * size;
+
+  const std::vector<double> ticks =
+      niceTicks(options.range.min, options.range.max, options.targetTicks);
+  const double step = tickStep(ticks, options.range.min, options.range.max);
+  std::vector<std::string> labels;
+  int widestLabel = 0;
+  for (double tick : ticks) {
+    labels.push_back(formatTick(tick, step));
+    widestLabel = std::max(widestLabel, text.measure(labels.back(), tickStyle).width);
+  }
+  const TextExtent tickExtent = text.measure("0", tickStyle);
+  const int tickLength = std::max(3, static_cast<int>(std::lround(0.35 * size)));
+  const int gap = std::max(2, static_cast<int>(std::lround(0.25 * size)));
+  const cv::Scalar ink = bgrScalar(options.textColor);
+  const int labelHeight =
+      options.label.empty() ? 0 : text.measure(options.label, labelStyle).height() + gap;
+
+  cv::Rect bar;
+  const bool vertical = options.orientation == Orientation::kVertical;
+  if (vertical) {
+    const int width = std::max(6, static_cast<int>(std::lround(1.1 * size)));
+    const int top = labelHeight + tickExtent.height() / 2 + 1;
+    const int bottom = region.height - tickExtent.height() / 2 - 1;
+    bar = cv::Rect(shift.x + 1, shift.y + top, width, std::max(1, bottom - top));
+  } else {
+    const int height = std::max(6, static_cast<int>(std::lround(1.1 * size)));
+    const int inset = widestLabel / 2 + 1;
+    bar = cv::Rect(shift.x + inset, shift.y + labelHeight, std::max(1, region.width - 2 * inset),
+                   height);
+  }
+  if (!options.label.empty()) {
+    TextStyle style = labelStyle;
+    style.vAlign = VAlign::kTop;
+    style.hAlign = vertical ? HAlign::kLeft : HAlign::kCenter;
+    const double x = vertical ? shift.x : shift.x + 0.5 * region.width;
+    text.draw(canvas, options.label, cv::Point2d(x, shift.y), style);
+  }
+
+  // The strip, one line of pixels per colour, high values at the top (or right).
+  const int length = vertical ? bar.height : bar.width;
+  for (int i = 0; i < length; ++i) {
+    const double t = length > 1 ? static_cast<double>(i) / (length - 1) : 0.5;
+    const double value = options.range.min + t * (options.range.max - options.range.min);
+    const cv::Vec3b bgr = bgrPixel(mapScalar(options.colormap, value, options.range));
+    if (vertical) {
+      const int y = bar.y + bar.height - 1 - i;
+      if (y < 0 || y >= canvas.rows) continue;
+      for (int x = std::max(0, bar.x); x < std::min(canvas.cols, bar.x + bar.width); ++x) {
+        canvas.at<cv::Vec3b>(y, x) = bgr;
+      }
+    } else {
+      const int x = bar.x + i;
+      if (x < 0 || x >= canvas.cols) continue;
+      for (int y = std::max(0, bar.y); y < std::min(canvas.rows, bar.y + bar.height); ++y) {
+        canvas.at<cv::Vec3b>(y, x) = bgr;
+      }
+    }
+  }
+  cv::rectangle(canvas, bar, ink, 1, cv::LINE_8);
+
+  for (size_t k = 0; k < ticks.size(); ++k) {
+    const double t = (ticks[k] - options.range.min) / (options.range.max - options.range.min);
+    TextStyle style = tickStyle;
+    if (vertical) {
+      const int y = bar.y + bar.height - 1 - static_cast<int>(std::lround(t * (bar.height - 1)));
+      const int x0 = bar.x + bar.width;
+      cv::line(canvas, {x0, y}, {x0 + tickLength, y}, ink, 1, cv::LINE_8);
+      style.vAlign = VAlign::kMiddle;
+      text.draw(canvas, labels[k], cv::Point2d(x0 + tickLength + gap, y), style);
+    } else {
+      const int x = bar.x + static_cast<int>(std::lround(t * (bar.width - 1)));
+      const int y0 = bar.y + bar.height;
+      cv::line(canvas, {x, y0}, {x, y0 + tickLength}, ink, 1, cv::LINE_8);
+      style.vAlign = VAlign::kTop;
+      style.hAlign = HAlign::kCenter;
+      text.draw(canvas, labels[k], cv::Point2d(x, y0 + tickLength + gap), style);
+    }
+  }
+}
+
+}  // namespace dk::render

@@ -1,0 +1,264 @@
+#include "render/scene/scene_geometry.h"
+
+#include <Eigen/Geometry>
+#include <Eigen/LU>
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+#include <string>
+
+#include "render/scene/glyph_geometry.h"
+
+namespace dk::render {
+
+namespace {
+
+std::uint8_t toByte(float value) {
+  return static_cast<std::uint8_t>(std::lround(std::clamp(value, 0.0f, 1.0f) * 255.0f));
+}
+
+void setColor(std::uint8_t* out, const Rgb& rgb) {
+  for (int i = 0; i < 3; ++i) out[i] = toByte(rgb[i]);
+  out[3] = 255;
+}
+
+void checkFinite(const Eigen::Vector3d& v, const std::string& what) {
+  if (!v.allFinite()) throw std::invalid_argument(what + ": coordinate is not finite");
+}
+
+// Any two unit vectors completing `axis` to a right-handed frame; the helper is the world axis
+// least aligned with `axis`, so the choice is stable and never degenerate.
+Eigen::Matrix3d frameAround(const Eigen::Vector3d& axis) {
+  Eigen::Index smallest = 0;
+  axis.cwiseAbs().minCoeff(&smallest);
+  const Eigen::Vector3d helper = Eigen::Vector3d::Unit(smallest);
+  const Eigen::Vector3d e1 = helper.cross(axis).normalized();
+  Eigen::Matrix3d frame;
+  frame.col(0) = e1;
+  frame.col(1) = axis.cross(e1);
+  frame.col(2) = axis;
+  return frame;
+}
+
+GlyphInstance makeInstance(const Eigen::Matrix3d& linear, const Eigen::Vector3d& offset,
+                           const Rgb& color) {
+  GlyphInstance instance;
+  for (int r = 0; r < 3; ++r) {
+    for (int c = 0; c < 3; ++c) instance.modelRows[4 * r + c] = static_cast<float>(linear(r, c));
+    instance.modelRows[4 * r + 3] = static_cast<float>(offset[r]);
+  }
+  // The shader normalises, so any positive multiple of the inverse transpose would do.
+  const Eigen::Matrix3d normalMatrix = linear.inverse().transpose();
+  for (int c = 0; c < 3; ++c) {
+    for (int r = 0; r < 3; ++r)
+      instance.normalColumns[3 * c + r] = static_cast<float>(normalMatrix(r, c));
+  }
+  setColor(instance.color, color);
+  return instance;
+}
+
+// A cylinder or cone of `radius` from `base` along unit `axis` for `length`.
+GlyphInstance alongAxis(const Eigen::Vector3d& base, const Eigen::Vector3d& axis, double length,
+                        double radius, const Rgb& color) {
+  const Eigen::Matrix3d frame = frameAround(axis);
+  Eigen::Matrix3d linear;
+  linear.col(0) = radius * frame.col(0);
+  linear.col(1) = radius * frame.col(1);
+  linear.col(2) = length * frame.col(2);
+  return makeInstance(linear, base, color);
+}
+
+void appendMesh(const Mesh& mesh, size_t meshIndex, SceneGeometry& out) {
+  const std::string name = "mesh " + std::to_string(meshIndex);
+  const Eigen::Index vertexCount = mesh.vertices.rows();
+  const Eigen::Index faceCount = mesh.triangles.rows();
+  if (faceCount == 0) return;
+  if (!mesh.vertices.allFinite()) throw std::invalid_argument(name + ": non-finite vertex");
+  if (mesh.triangles.minCoeff() < 0 || mesh.triangles.maxCoeff() >= vertexCount) {
+    throw std::invalid_argument(name + ": a triangle refers to a vertex outside [0, " +
+                                std::to_string(vertexCount) + ")");
+  }
+  const bool perFace = mesh.faceColors.rows() > 0;
+  const bool perVertex = mesh.vertexColors.rows() > 0;
+  if (perFace && perVertex) {
+    throw std::invalid_argument(name + ": give vertexColors or faceColors, not both");
+  }
+  if (perFace && mesh.faceColors.rows() != faceCount) {
+    throw std::invalid_argument(name + ": faceColors needs one row per triangle");
+  }
+  if (perVertex && mesh.vertexColors.rows() != vertexCount) {
+    throw std::invalid_argument(name + ": vertexColors needs one row per vertex");
+  }
+  const bool givenNormals = mesh.vertexNormals.rows() > 0;
+  if (givenNormals && mesh.vertexNormals.rows() != vertexCount) {
+    throw std::invalid_argument(name + ": vertexNormals needs one row per vertex");
+  }
+  if (!(mesh.opacity >= 0.0f && mesh.opacity <= 1.0f)) {
+    throw std::invalid_argument(name + ": opacity must be in [0, 1]");
+  }
+
+  // Face normals, unnormalised: their length is twice the area, which is the weight smooth
+  // normals want.
+  Points faceNormals(faceCount, 3);
+  for (Eigen::Index f = 0; f < faceCount; ++f) {
+    const Eigen::Vector3d a = mesh.vertices.row(mesh.triangles(f, 0));
+    const Eigen::Vector3d b = mesh.vertices.row(mesh.triangles(f, 1));
+    const Eigen::Vector3d c = mesh.vertices.row(mesh.triangles(f, 2));
+    faceNormals.row(f) = (b - a).cross(c - a).transpose();
+  }
+  Points normals;
+  if (mesh.shading == Shading::kSmooth) {
+    if (givenNormals) {
+      normals = mesh.vertexNormals;
+    } else {
+      normals = Points::Zero(vertexCount, 3);
+      for (Eigen::Index f = 0; f < faceCount; ++f) {
+        for (int k = 0; k < 3; ++k) normals.row(mesh.triangles(f, k)) += faceNormals.row(f);
+      }
+    }
+    normals.rowwise().normalize();
+  } else {
+    faceNormals.rowwise().normalize();
+  }
+
+  MeshDraw draw;
+  draw.first = static_cast<int>(out.meshVertices.size());
+  draw.count = static_cast<int>(3 * faceCount);
+  draw.opacity = mesh.opacity;
+  draw.wireframeWidth = std::max(0.0f, mesh.wireframeWidth);
+  draw.wireframeColor = mesh.wireframeColor;
+  draw.center =
+      0.5 * (mesh.vertices.colwise().minCoeff() + mesh.vertices.colwise().maxCoeff()).transpose();
+  out.meshVertices.resize(out.meshVertices.size() + static_cast<size_t>(draw.count));
+  SoupVertex* soup = out.meshVertices.data() + draw.first;
+  std::uint8_t uniform[4];
+  setColor(uniform, mesh.color);
+  for (Eigen::Index f = 0; f < faceCount; ++f) {
+    std::uint8_t faceColor[4];
+    if (perFace) setColor(faceColor, mesh.faceColors.row(f).transpose());
+    for (int k = 0; k < 3; ++k) {
+      const int v = mesh.triangles(f, k);
+      SoupVertex& corner = *soup++;
+      const auto normal = mesh.shading == Shading::kSmooth ? normals.row(v) : faceNormals.row(f);
+      for (int i = 0; i < 3; ++i) {
+        corner.position[i] = static_cast<float>(mesh.vertices(v, i));
+        // Zero-area faces leave NaN after normalising; zero lets the shader fall back safely.
+        const double n = normal[i];
+        corner.normal[i] = std::isfinite(n) ? static_cast<float>(n) : 0.0f;
+      }
+      if (perFace) {
+        std::copy(faceColor, faceColor + 4, corner.color);
+      } else if (perVertex) {
+        setColor(corner.color, mesh.vertexColors.row(v).transpose());
+      } else {
+        std::copy(uniform, uniform + 4, corner.color);
+      }
+    }
+  }
+  out.meshDraws.push_back(draw);
+}
+
+}  // namespace
+
+SceneGeometry buildSceneGeometry(const Scene& scene) {
+  SceneGeometry out;
+  for (size_t i = 0; i < scene.meshes.size(); ++i) appendMesh(scene.meshes[i], i, out);
+
+  for (size_t i = 0; i < scene.spheres.size(); ++i) {
+    const Sphere& sphere = scene.spheres[i];
+    const std::string name = "sphere " + std::to_string(i);
+    checkFinite(sphere.center, name);
+    if (!(sphere.radius >= 0.0)) throw std::invalid_argument(name + ": radius must be >= 0");
+    if (sphere.radius == 0.0) continue;
+    out.glyphs[kGlyphSphere].push_back(
+        makeInstance(sphere.radius * Eigen::Matrix3d::Identity(), sphere.center, sphere.color));
+  }
+
+  for (size_t i = 0; i < scene.segments.size(); ++i) {
+    const Segment& segment = scene.segments[i];
+    const std::string name = "segment " + std::to_string(i);
+    checkFinite(segment.a, name);
+    checkFinite(segment.b, name);
+    if (!(segment.width >= 0.0)) throw std::invalid_argument(name + ": width must be >= 0");
+    if (segment.width == 0.0) continue;
+    if (segment.widthUnit == WidthUnit::kPixels) {
+      ScreenInstance instance;
+      for (int k = 0; k < 3; ++k) {
+        instance.start[k] = static_cast<float>(segment.a[k]);
+        instance.end[k] = static_cast<float>(segment.b[k]);
+      }
+      instance.halfWidthPixels = static_cast<float>(0.5 * segment.width);
+      setColor(instance.color, segment.color);
+      out.screenSegments.push_back(instance);
+    } else {
+      const Eigen::Vector3d span = segment.b - segment.a;
+      const double length = span.norm();
+      if (length == 0.0) continue;
+      out.glyphs[kGlyphCylinder].push_back(
+          alongAxis(segment.a, span / length, length, 0.5 * segment.width, segment.color));
+    }
+  }
+
+  for (size_t i = 0; i < scene.arrows.size(); ++i) {
+    const Arrow& arrow = scene.arrows[i];
+    const std::string name = "arrow " + std::to_string(i);
+    checkFinite(arrow.origin, name);
+    checkFinite(arrow.direction, name);
+    if (!(arrow.length >= 0.0) || arrow.shaftRadius < 0.0 || arrow.headLength < 0.0 ||
+        arrow.headRadius < 0.0) {
+      throw std::invalid_argument(name + ": sizes must be >= 0");
+    }
+    const double norm = arrow.direction.norm();
+    if (norm == 0.0 || arrow.length == 0.0) continue;
+    const Eigen::Vector3d axis = arrow.direction / norm;
+    const double shaftRadius = arrow.shaftRadius > 0.0 ? arrow.shaftRadius : 0.025 * arrow.length;
+    const double headLength =
+        std::min(arrow.length, arrow.headLength > 0.0 ? arrow.headLength : 0.25 * arrow.length);
+    const double headRadius = arrow.headRadius > 0.0 ? arrow.headRadius : 2.4 * shaftRadius;
+    const double shaftLength = arrow.length - headLength;
+    if (shaftLength > 0.0) {
+      out.glyphs[kGlyphCylinder].push_back(
+          alongAxis(arrow.origin, axis, shaftLength, shaftRadius, arrow.color));
+    }
+    out.glyphs[kGlyphCone].push_back(
+        alongAxis(arrow.origin + shaftLength * axis, axis, headLength, headRadius, arrow.color));
+  }
+
+  for (size_t i = 0; i < scene.grippers.size(); ++i) {
+    const ParallelGripper& gripper = scene.grippers[i];
+    const std::string name = "gripper " + std::to_string(i);
+    checkFinite(gripper.p, name);
+    checkFinite(gripper.q, name);
+    checkFinite(gripper.approach, name);
+    std::array<OrientedBox, 3> boxes;
+    try {
+      boxes = gripperBoxes(gripper);
+    } catch (const std::invalid_argument& error) {
+      throw std::invalid_argument(name + ": " + error.what());
+    }
+    for (const OrientedBox& box : boxes) {
+      // The unit cube has edge 1, so each axis scales by the full edge length.
+      const Eigen::Matrix3d linear = box.axes * (2.0 * box.halfExtents).asDiagonal();
+      out.glyphs[kGlyphBox].push_back(makeInstance(linear, box.center, gripper.color));
+    }
+  }
+
+  for (size_t i = 0; i < scene.points.size(); ++i) {
+    const Point& point = scene.points[i];
+    const std::string name = "point " + std::to_string(i);
+    checkFinite(point.position, name);
+    if (!(point.size >= 0.0)) throw std::invalid_argument(name + ": size must be >= 0");
+    if (point.size == 0.0) continue;
+    ScreenInstance instance;
+    for (int k = 0; k < 3; ++k) {
+      instance.start[k] = static_cast<float>(point.position[k]);
+      instance.end[k] = instance.start[k];
+    }
+    instance.halfWidthPixels = static_cast<float>(0.5 * point.size);
+    setColor(instance.color, point.color);
+    out.screenPoints.push_back(instance);
+  }
+  return out;
+}
+
+}  // namespace dk::render
