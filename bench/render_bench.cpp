@@ -53,7 +53,7 @@ dk::render::Scene bumpyTorus() {
       mesh.triangles.row(2 * k + 1) << a, c, b;
     }
   }
-  mesh.vertexColors =
+  mesh.vertex_colors =
       dk::render::mapScalars(dk::render::Colormap::kViridis, field, dk::render::rangeOf(field));
   dk::render::Scene scene;
   scene.meshes.push_back(std::move(mesh));
@@ -98,9 +98,9 @@ void BM_Render1024(benchmark::State& state) {
   for (auto _ : state) {
     cv::Mat image = renderer.render(scene, camera, 1024, 1024);
     benchmark::DoNotOptimize(image.data);
-    prepare += renderer.lastTimings().prepareMs;
-    draw += renderer.lastTimings().drawMs;
-    readback += renderer.lastTimings().readbackMs;
+    prepare += renderer.lastTimings().prepare_ms;
+    draw += renderer.lastTimings().draw_ms;
+    readback += renderer.lastTimings().readback_ms;
   }
   const double n = static_cast<double>(state.iterations());
   state.counters["process_cpu_ms"] = (processCpuMs() - cpuStart) / n;
@@ -126,7 +126,7 @@ void BM_ReadPixels1024(benchmark::State& state) {
   for (auto _ : state) {
     cv::Mat image = renderer.render(scene, camera, 1024, 1024);
     benchmark::DoNotOptimize(image.data);
-    state.SetIterationTime(renderer.lastTimings().readbackMs / 1000.0);
+    state.SetIterationTime(renderer.lastTimings().readback_ms / 1000.0);
   }
 }
 BENCHMARK(BM_ReadPixels1024)->UseManualTime()->Unit(benchmark::kMillisecond);

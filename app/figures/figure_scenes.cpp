@@ -218,12 +218,12 @@ render::Mesh splitAtCreases(const TriangleMesh& mesh) {
     out.triangles(c / 3, c % 3) = v;
   }
   out.vertices.resize(static_cast<Eigen::Index>(source.size()), 3);
-  out.vertexNormals.resize(static_cast<Eigen::Index>(source.size()), 3);
+  out.vertex_normals.resize(static_cast<Eigen::Index>(source.size()), 3);
   for (size_t v = 0; v < source.size(); ++v) {
     out.vertices.row(static_cast<Eigen::Index>(v)) = mesh.vertices.row(source[v]);
     const double n = normals[v].norm();
     const Vec3 normal = n > 0 ? Vec3(normals[v] / n) : Vec3(Vec3::UnitZ());
-    out.vertexNormals.row(static_cast<Eigen::Index>(v)) = normal.transpose();
+    out.vertex_normals.row(static_cast<Eigen::Index>(v)) = normal.transpose();
   }
   return out;
 }
@@ -284,7 +284,7 @@ Vec3 imageUpFor(const Vec3& direction, const ViewAxes& axes) {
 
 render::Mesh coloredObject(const ObjectDisplay& d, const render::Colors& face_colors) {
   render::Mesh mesh = d.mesh;
-  mesh.faceColors = face_colors;
+  mesh.face_colors = face_colors;
   return mesh;
 }
 
@@ -436,7 +436,7 @@ std::optional<render::ColorBarOptions> safetyOrderBar(int jmax) {
   bar.colormap = render::Colormap::kViridis;
   bar.range = {1.0, static_cast<double>(jmax)};
   bar.label = "order j";
-  bar.targetTicks = std::min(jmax, 6);
+  bar.target_ticks = std::min(jmax, 6);
   return bar;
 }
 
@@ -534,14 +534,14 @@ void addGraspGlyphs(render::Scene& scene, const GraspPose& pose, double contact_
     arrow.direction = normal;
     arrow.length = normal_length;
     arrow.color = kNormalColor;
-    arrow.shaftRadius = 0.22 * contact_radius;
+    arrow.shaft_radius = 0.22 * contact_radius;
     scene.arrows.push_back(arrow);
   }
   render::Segment line;
   line.a = pose.p;
   line.b = pose.q;
   line.width = 0.3 * contact_radius;
-  line.widthUnit = render::WidthUnit::kWorld;
+  line.width_unit = render::WidthUnit::kWorld;
   line.color = kLineColor;
   scene.segments.push_back(line);
   if (with_gripper) {
@@ -550,8 +550,8 @@ void addGraspGlyphs(render::Scene& scene, const GraspPose& pose, double contact_
     hand.p = pose.p - pose.opening * along;
     hand.q = pose.q + pose.opening * along;
     hand.approach = pose.approach;
-    hand.fingerWidth = pose.finger_width;
-    hand.fingerDepth = pose.finger_depth;
+    hand.finger_width = pose.finger_width;
+    hand.finger_depth = pose.finger_depth;
     hand.color = kGripperColor;
     scene.grippers.push_back(hand);
   }
@@ -599,7 +599,7 @@ GraspLayer graspGlyphs(render::Scene& scene, const Analysis& a, const ObjectDisp
     for (const render::OrientedBox& box : render::gripperBoxes(scene.grippers[i]))
       for (int corner = 0; corner < 8; ++corner) {
         const Vec3 signs((corner & 1) ? 1 : -1, (corner & 2) ? 1 : -1, (corner & 4) ? 1 : -1);
-        extra.push_back(box.center + box.axes * signs.cwiseProduct(box.halfExtents));
+        extra.push_back(box.center + box.axes * signs.cwiseProduct(box.half_extents));
       }
   for (size_t i = first_arrow; i < scene.arrows.size(); ++i) {
     const render::Arrow& arrow = scene.arrows[i];
@@ -1026,7 +1026,7 @@ Panel modelPanel(const Analysis& a, const ObjectDisplay& d) {
   Eigen::VectorXd distance(n);
   for (int i = 0; i < n; ++i) distance[i] = model.fit.node_distance[static_cast<size_t>(i)];
   const render::ScalarRange range{0.0, std::max(q.max_distance, 0.01)};
-  mesh.vertexColors = render::mapScalars(render::Colormap::kViridis, distance, range);
+  mesh.vertex_colors = render::mapScalars(render::Colormap::kViridis, distance, range);
   PanelView view;
   view.scene.meshes.push_back(std::move(mesh));
   // The 3-connected graph: each node to its three neighbours.
@@ -1083,16 +1083,16 @@ Panel votesPanel(const Analysis& a, const ObjectDisplay& d) {
   render::Mesh primal;
   primal.vertices = ti.primal.vertices;
   primal.triangles = ti.primal.triangles;
-  primal.faceColors.resize(n, 3);
+  primal.face_colors.resize(n, 3);
   primal.shading = render::Shading::kFlat;
-  primal.wireframeWidth = n <= 5120 ? 0.6f : 0.0f;
-  primal.wireframeColor = Rgb(0.72f, 0.72f, 0.72f);
+  primal.wireframe_width = n <= 5120 ? 0.6f : 0.0f;
+  primal.wireframe_color = Rgb(0.72f, 0.72f, 0.72f);
   int voted = 0, arg_max = 0;
   for (int j = 0; j < n; ++j) {
     const int votes = g[static_cast<size_t>(j)];
     if (votes > g[static_cast<size_t>(arg_max)]) arg_max = j;
     const double t = static_cast<double>(votes) / g_max;
-    primal.faceColors.row(j) =
+    primal.face_colors.row(j) =
         (votes > 0 ? render::viridis(t) : Rgb(0.95f, 0.95f, 0.95f)).transpose();
     if (votes <= 0) continue;
     ++voted;
@@ -1138,17 +1138,17 @@ Panel kernelSpherePanel(const Analysis& a, const ObjectDisplay& d) {
   render::Mesh primal;
   primal.vertices = ti.primal.vertices;
   primal.triangles = ti.primal.triangles;
-  primal.faceColors.resize(n, 3);
+  primal.face_colors.resize(n, 3);
   for (int j = 0; j < n; ++j) {
     const int k = snr.ti_node_kernel[static_cast<size_t>(j)];
     const Rgb c = k >= 0                                  ? kernelColor(k)
                   : snr.votes[static_cast<size_t>(j)] > 0 ? kVotedColor
                                                           : Rgb(0.95f, 0.95f, 0.95f);
-    primal.faceColors.row(j) = c.transpose();
+    primal.face_colors.row(j) = c.transpose();
   }
   primal.shading = render::Shading::kFlat;
-  primal.wireframeWidth = n <= 5120 ? 0.6f : 0.0f;
-  primal.wireframeColor = Rgb(0.6f, 0.6f, 0.6f);
+  primal.wireframe_width = n <= 5120 ? 0.6f : 0.0f;
+  primal.wireframe_color = Rgb(0.6f, 0.6f, 0.6f);
   scene.meshes.push_back(std::move(primal));
   for (const DirectionKernel& k : snr.kernels) {
     render::Arrow arrow;
@@ -1156,7 +1156,7 @@ Panel kernelSpherePanel(const Analysis& a, const ObjectDisplay& d) {
     arrow.direction = k.normal;
     arrow.length = 0.3;
     arrow.color = kernelColor(k.id);
-    arrow.shaftRadius = 0.012;
+    arrow.shaft_radius = 0.012;
     scene.arrows.push_back(arrow);
   }
   for (bool opposite : {false, true}) {
@@ -1232,7 +1232,7 @@ Panel coneCurvaturePanel(const Analysis& a, const ObjectDisplay& d, int order) {
   const ScalarColoring coloring = *coneCurvatureColoring(a, d, order);
   PanelView view;
   render::Mesh mesh = d.mesh;
-  mesh.vertexColors = coloring.vertex_colors;
+  mesh.vertex_colors = coloring.vertex_colors;
   view.scene.meshes.push_back(std::move(mesh));
   view.camera = objectCamera(d);
   view.fit_points = d.fit_points;
@@ -1341,7 +1341,7 @@ Panel kernelPairsPanel(const Analysis& a, const ObjectDisplay& d) {
     s.a = p;
     s.b = q;
     s.width = 0.35 * r;
-    s.widthUnit = render::WidthUnit::kWorld;
+    s.width_unit = render::WidthUnit::kWorld;
     s.color = c;
     view.scene.segments.push_back(s);
     panel.legend.push_back({c, kernelName(pairs[i]->a) + " + " + kernelName(pairs[i]->b) + ": F " +

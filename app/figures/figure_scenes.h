@@ -92,7 +92,7 @@ struct Panel {
 /// (coarse meshes subdivided, vertices split at creases so edges stay sharp) and, for every
 /// display vertex and triangle, where TR's nodes carry their values onto it.
 struct ObjectDisplay {
-  render::Mesh mesh;  ///< unit frame, with vertexNormals; no colours
+  render::Mesh mesh;  ///< unit frame, with vertex_normals; no colours
   /// Per mesh vertex: the three TR nodes of the TR triangle nearest to it ...
   Eigen::Matrix<int, Eigen::Dynamic, 3, Eigen::RowMajor> vertex_nodes;
   /// ... and the barycentric weights of its nearest point there; all zero where TR does not

@@ -63,10 +63,10 @@ void drawLabel(cv::Mat& image, render::TextRenderer& text, const std::string& la
                const cv::Point2d& anchor, const Rgb& color, double size,
                std::vector<cv::Rect>& placed) {
   render::TextStyle style;
-  style.sizePx = size;
+  style.size_px = size;
   style.color = color;
-  style.hAlign = render::HAlign::kCenter;
-  style.vAlign = render::VAlign::kMiddle;
+  style.h_align = render::HAlign::kCenter;
+  style.v_align = render::VAlign::kMiddle;
   const render::TextExtent extent = text.measure(label, style);
   const int pad = static_cast<int>(std::lround(0.25 * size));
   const cv::Rect box(static_cast<int>(std::lround(anchor.x - 0.5 * extent.width)) - pad,
@@ -122,8 +122,8 @@ cv::Mat FigureRenderer::renderView(const PanelView& view, int w, int h, double t
   if (!(text_px > 0)) text_px = std::max(10.0, std::round(std::min(w, h) / 50.0));
   const int pad = std::max(4, static_cast<int>(std::lround(0.7 * text_px)));
   render::TextStyle style;
-  style.sizePx = text_px;
-  style.vAlign = render::VAlign::kTop;
+  style.size_px = text_px;
+  style.v_align = render::VAlign::kTop;
   const render::Camera camera = fitCamera(view.camera, view.fit_points, w, h);
   cv::Mat image = renderer_->render(view.scene, camera, w, h);
   const int marker = std::max(4, static_cast<int>(std::lround(0.011 * std::min(w, h))));
@@ -146,7 +146,7 @@ cv::Mat FigureRenderer::renderView(const PanelView& view, int w, int h, double t
   }
   if (!view.caption.empty()) {
     render::TextStyle caption = style;
-    caption.sizePx = 0.9 * text_px;
+    caption.size_px = 0.9 * text_px;
     caption.color = Rgb(0.3f, 0.3f, 0.3f);
     const render::TextExtent extent = text.measure(view.caption, caption);
     const int margin = pad / 3;
@@ -165,10 +165,10 @@ cv::Mat FigureRenderer::renderPanel(const Panel& panel, int size) {
   const double text_px = std::max(10.0, std::round(size / 50.0));
   const int pad = std::max(4, static_cast<int>(std::lround(0.014 * size)));
   render::TextStyle style;
-  style.sizePx = text_px;
+  style.size_px = text_px;
   style.color = kText;
-  style.vAlign = render::VAlign::kTop;
-  const int line_height = text.measure("Ag", style).lineAdvance;
+  style.v_align = render::VAlign::kTop;
+  const int line_height = text.measure("Ag", style).line_advance;
 
   // The block under the views: legend swatches flowing in rows, then notes and warnings.
   struct Placed {
@@ -212,14 +212,14 @@ cv::Mat FigureRenderer::renderPanel(const Panel& panel, int size) {
 
   if (panel.table) {
     render::TableOptions table_options;
-    table_options.textSizePx = text_px;
-    table_options.bodyFace = render::FontFace::kMono;
+    table_options.text_size_px = text_px;
+    table_options.body_face = render::FontFace::kMono;
     cv::Mat table = render::renderTable(*panel.table, text, table_options);
     // As large as the area allows, up to twice the notes' size.
     const double fit =
         std::min({2.0, 0.94 * area.width / table.cols, 0.8 * area.height / table.rows});
     if (std::abs(fit - 1.0) > 0.02) {
-      table_options.textSizePx = std::max(6.0, std::floor(text_px * fit));
+      table_options.text_size_px = std::max(6.0, std::floor(text_px * fit));
       table = render::renderTable(*panel.table, text, table_options);
       if (table.cols > area.width - 2 * pad || table.rows > area.height - 2 * pad) {
         const double shrink =
@@ -246,7 +246,7 @@ cv::Mat FigureRenderer::renderPanel(const Panel& panel, int size) {
 
   if (panel.color_bar) {
     render::ColorBarOptions bar = *panel.color_bar;
-    bar.textSizePx = 0.85 * text_px;
+    bar.text_size_px = 0.85 * text_px;
     const int top = area.y + 3 * pad;
     const cv::Rect region(size - bar_width, top, bar_width - pad,
                           std::max(32, area.height - top - 3 * pad));
@@ -273,7 +273,7 @@ cv::Mat FigureRenderer::renderPanel(const Panel& panel, int size) {
   }
 
   render::TitleBarOptions title;
-  title.textSizePx = std::max(12.0, std::round(size / 34.0));
+  title.text_size_px = std::max(12.0, std::round(size / 34.0));
   return render::addTitleBar(canvas, panel.title, text, title);
 }
 
@@ -318,11 +318,11 @@ cv::Mat composePanelSheet(const Analysis& a, const std::vector<cv::Mat>& panels,
   render::SheetOptions layout;
   layout.columns = kColumns;
   layout.title = "dkgrasp \u00b7 " + std::filesystem::path(a.mesh_path).filename().string();
-  layout.headerLines = sheetHeader(a, options.timings);
+  layout.header_lines = sheetHeader(a, options.timings);
   int widest = 0;
   for (const cv::Mat& p : panels) widest = std::max(widest, p.cols);
   const int grid_limit =
-      options.max_sheet_width - 2 * layout.marginPx - (kColumns - 1) * layout.gapPx;
+      options.max_sheet_width - 2 * layout.margin_px - (kColumns - 1) * layout.gap_px;
   const int cell = std::min(widest, grid_limit / kColumns);
   std::vector<cv::Mat> cells;
   for (const cv::Mat& p : panels) {
@@ -338,9 +338,9 @@ cv::Mat composePanelSheet(const Analysis& a, const std::vector<cv::Mat>& panels,
       cells.push_back(small);
     }
   }
-  const int grid_width = kColumns * cell + (kColumns - 1) * layout.gapPx;
-  layout.titleSizePx = std::max(16.0, std::round(0.016 * grid_width));
-  layout.headerSizePx = std::max(12.0, std::round(0.65 * layout.titleSizePx));
+  const int grid_width = kColumns * cell + (kColumns - 1) * layout.gap_px;
+  layout.title_size_px = std::max(16.0, std::round(0.016 * grid_width));
+  layout.header_size_px = std::max(12.0, std::round(0.65 * layout.title_size_px));
   return render::composeSheet(cells, text, layout);
 }
 

@@ -57,9 +57,9 @@ render::LinePlot drawPrCurves(const EvalResult& r, const EvalOptions& o, render:
       s.points.push_back(prPoint(f.counts));
       const double v = k == 0 ? f.setting.a : k == 1 ? f.setting.b : f.setting.c;
       // Label whole values only; the rest would crowd the plot.
-      s.pointLabels.push_back(std::abs(v - std::round(v)) < 1e-9
-                                  ? std::string(names[k]) + "=" + shortNumber(v)
-                                  : std::string());
+      s.point_labels.push_back(std::abs(v - std::round(v)) < 1e-9
+                                   ? std::string(names[k]) + "=" + shortNumber(v)
+                                   : std::string());
     }
     series.push_back(std::move(s));
   }
@@ -81,8 +81,8 @@ render::LinePlot drawPrCurves(const EvalResult& r, const EvalOptions& o, render:
              shortNumber(o.grid_step) + " (" + std::to_string(r.objects.size()) +
              (r.objects.size() == 1 ? " object" : " objects") + ", top " +
              std::to_string(o.topK()) + " pairs each)";
-  po.xLabel = "recall";
-  po.yLabel = "precision";
+  po.x_label = "recall";
+  po.y_label = "precision";
   // Both axes start at 0 and end a little past the largest value shown (at least 0.1, at most
   // 1): poor figures are still readable, and the ticks say where they are.
   double max_x = 0.0, max_y = 0.0;
@@ -101,8 +101,8 @@ render::LinePlot drawPrCurves(const EvalResult& r, const EvalOptions& o, render:
     const double end = std::clamp(1.15 * top, 0.1, 1.0);
     return render::ScalarRange{-0.03 * end, 1.03 * end};
   };
-  po.xRange = axis(max_x);
-  po.yRange = axis(max_y);
+  po.x_range = axis(max_x);
+  po.y_range = axis(max_y);
   return render::drawLinePlot(series, highlights, po, text);
 }
 

@@ -118,18 +118,18 @@ cv::Mat drawCaptionBar(const TurntableScene& scene, int width, int height, doubl
   const int bar_width = color_bar ? static_cast<int>(std::lround(0.25 * width)) : 0;
   const int text_width = width - 2 * pad - (color_bar ? bar_width + 2 * pad : 0);
   render::TextStyle title;
-  title.sizePx = text_px;
+  title.size_px = text_px;
   title.face = render::FontFace::kBold;
   title.color = Eigen::Vector3f(0.1f, 0.1f, 0.1f);
-  title.vAlign = render::VAlign::kTop;
+  title.v_align = render::VAlign::kTop;
   render::TextStyle details = title;
   details.face = render::FontFace::kRegular;
-  details.sizePx = 0.9 * text_px;
+  details.size_px = 0.9 * text_px;
   details.color = Eigen::Vector3f(0.25f, 0.25f, 0.25f);
   const auto shrink = [&](render::TextStyle& style, const std::string& line) {
     const int measured = text.measure(line, style).width;
     if (measured > text_width)
-      style.sizePx = std::max(7.0, std::floor(style.sizePx * text_width / measured));
+      style.size_px = std::max(7.0, std::floor(style.size_px * text_width / measured));
   };
   shrink(title, scene.title);
   for (const std::string& line : scene.details) shrink(details, line);
@@ -142,8 +142,8 @@ cv::Mat drawCaptionBar(const TurntableScene& scene, int width, int height, doubl
   if (color_bar) {
     render::ColorBarOptions options = scene.color_bars.front();
     options.orientation = render::Orientation::kHorizontal;
-    options.textSizePx = std::max(7.0, std::min(0.85 * text_px, (height - 2.0 * pad) / 4.4));
-    options.targetTicks = 3;  // a narrow strip: few labels, none overlapping
+    options.text_size_px = std::max(7.0, std::min(0.85 * text_px, (height - 2.0 * pad) / 4.4));
+    options.target_ticks = 3;  // a narrow strip: few labels, none overlapping
     render::drawColorBar(bar, cv::Rect(width - bar_width - pad, pad, bar_width, height - 2 * pad),
                          options, text);
   }
@@ -253,7 +253,7 @@ TurntableTimings writeTurntable(const Analysis& analysis, const TurntableOptions
       cv::Mat frame(o.size, o.size, CV_8UC3);
       renderer.renderView(view, o.size, view_height).copyTo(frame.rowRange(0, view_height));
       caption.copyTo(frame.rowRange(view_height, o.size));
-      const double readback = renderer.lastRenderTimings().readbackMs;
+      const double readback = renderer.lastRenderTimings().readback_ms;
       timings.readback_ms += readback;
       timings.render_ms += msSince(stage) - readback;
       // A push fails only after its encoder failed; join() below rethrows the error.

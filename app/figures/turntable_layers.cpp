@@ -97,7 +97,7 @@ TurntableScene buildTurntableScene(const Analysis& a, const ObjectDisplay& d,
   for (const TurntableLayer& layer : layers) {
     switch (layer.kind) {
       case TurntableLayerKind::kKernels: {
-        object.faceColors = kernelRegionColors(a, d);
+        object.face_colors = kernelRegionColors(a, d);
         out.labels = kernelRegionLabels(a);
         names.push_back("kernel regions");
         std::string text = std::to_string(a.grasps.snr.kernels.size()) + " kernels";
@@ -114,7 +114,7 @@ TurntableScene buildTurntableScene(const Analysis& a, const ObjectDisplay& d,
         if (!coloring)
           throw UsageError("--layers " + layer.name + ": cone curvature was computed up to order " +
                            std::to_string(a.model.cone_curvature.cols()));
-        object.vertexColors = coloring->vertex_colors;
+        object.vertex_colors = coloring->vertex_colors;
         out.color_bars.push_back(coloring->color_bar);
         names.push_back("cone curvature CC" + subscript(layer.order));
         details.push_back("CC" + subscript(layer.order) +
@@ -123,7 +123,7 @@ TurntableScene buildTurntableScene(const Analysis& a, const ObjectDisplay& d,
       }
       case TurntableLayerKind::kFit: {
         const ScalarColoring coloring = fitDistanceColoring(a, d);
-        object.vertexColors = coloring.vertex_colors;
+        object.vertex_colors = coloring.vertex_colors;
         out.color_bars.push_back(coloring.color_bar);
         names.push_back("fit distance");
         const FitQuality& q = a.model.fit.quality;

@@ -71,13 +71,13 @@ struct GlContext::Impl {
 
   // EGL: the display is a process-wide singleton per platform, shared by every context made on
   // it, so it is initialised but never terminated (eglTerminate would kill the others).
-  EGLDisplay eglDisplay = EGL_NO_DISPLAY;
-  EGLContext eglContext = EGL_NO_CONTEXT;
+  EGLDisplay egl_display = EGL_NO_DISPLAY;
+  EGLContext egl_context = EGL_NO_CONTEXT;
 
 #if DKGRASP_HAVE_OSMESA
-  OSMesaContext osMesaContext = nullptr;
+  OSMesaContext os_mesa_context = nullptr;
   // OSMesa insists on a colour buffer to make a context current; all drawing goes to FBOs.
-  std::array<unsigned char, 4> osMesaBuffer{};
+  std::array<unsigned char, 4> os_mesa_buffer{};
 #endif
 
   Impl() = default;
@@ -85,14 +85,14 @@ struct GlContext::Impl {
   Impl& operator=(const Impl&) = delete;
 
   ~Impl() {
-    if (eglContext != EGL_NO_CONTEXT) {
-      if (eglGetCurrentContext() == eglContext) {
-        eglMakeCurrent(eglDisplay, EGL_NO_SURFACE, EGL_NO_SURFACE, EGL_NO_CONTEXT);
+    if (egl_context != EGL_NO_CONTEXT) {
+      if (eglGetCurrentContext() == egl_context) {
+        eglMakeCurrent(egl_display, EGL_NO_SURFACE, EGL_NO_SURFACE, EGL_NO_CONTEXT);
       }
-      eglDestroyContext(eglDisplay, eglContext);
+      eglDestroyContext(egl_display, egl_context);
     }
 #if DKGRASP_HAVE_OSMESA
-    if (osMesaContext != nullptr) OSMesaDestroyContext(osMesaContext);
+    if (os_mesa_context != nullptr) OSMesaDestroyContext(os_mesa_context);
 #endif
   }
 
@@ -101,16 +101,16 @@ struct GlContext::Impl {
       // OSMesa and Mesa's EGL share one dispatch (libglapi), so another context may have taken
       // it while EGL still believes this one is current; rebinding from scratch is the only way
       // to be sure the calls that follow land here.
-      if (eglGetCurrentContext() == eglContext) {
-        eglMakeCurrent(eglDisplay, EGL_NO_SURFACE, EGL_NO_SURFACE, EGL_NO_CONTEXT);
+      if (eglGetCurrentContext() == egl_context) {
+        eglMakeCurrent(egl_display, EGL_NO_SURFACE, EGL_NO_SURFACE, EGL_NO_CONTEXT);
       }
-      if (!eglMakeCurrent(eglDisplay, EGL_NO_SURFACE, EGL_NO_SURFACE, eglContext)) {
+      if (!eglMakeCurrent(egl_display, EGL_NO_SURFACE, EGL_NO_SURFACE, egl_context)) {
         throw std::runtime_error(eglErrorText("eglMakeCurrent"));
       }
       return;
     }
 #if DKGRASP_HAVE_OSMESA
-    if (!OSMesaMakeCurrent(osMesaContext, osMesaBuffer.data(), GL_UNSIGNED_BYTE, 1, 1)) {
+    if (!OSMesaMakeCurrent(os_mesa_context, os_mesa_buffer.data(), GL_UNSIGNED_BYTE, 1, 1)) {
       throw std::runtime_error("OSMesaMakeCurrent failed");
     }
 #endif
@@ -152,8 +152,8 @@ std::unique_ptr<GlContext::Impl> GlContext::Impl::createOsMesa(std::unique_ptr<I
                             OSMESA_CONTEXT_MINOR_VERSION,
                             3,
                             0};
-  impl->osMesaContext = OSMesaCreateContextAttribs(attributes, nullptr);
-  if (impl->osMesaContext == nullptr) {
+  impl->os_mesa_context = OSMesaCreateContextAttribs(attributes, nullptr);
+  if (impl->os_mesa_context == nullptr) {
     throw std::runtime_error("OSMesaCreateContextAttribs (core profile 3.3) failed");
   }
   impl->backend = Backend::kOsMesa;
@@ -165,8 +165,8 @@ std::unique_ptr<GlContext::Impl> GlContext::Impl::createOsMesa(std::unique_ptr<I
 #endif
 
 std::unique_ptr<GlContext::Impl> GlContext::Impl::createEgl(std::unique_ptr<Impl> impl) {
-  const char* clientExtensions = eglQueryString(EGL_NO_DISPLAY, EGL_EXTENSIONS);
-  if (!hasExtension(clientExtensions, "EGL_MESA_platform_surfaceless")) {
+  const char* client_extensions = eglQueryString(EGL_NO_DISPLAY, EGL_EXTENSIONS);
+  if (!hasExtension(client_extensions, "EGL_MESA_platform_surfaceless")) {
     throw std::runtime_error("EGL_MESA_platform_surfaceless is not supported");
   }
   auto getPlatformDisplay = reinterpret_cast<PFNEGLGETPLATFORMDISPLAYEXTPROC>(
@@ -174,17 +174,17 @@ std::unique_ptr<GlContext::Impl> GlContext::Impl::createEgl(std::unique_ptr<Impl
   if (getPlatformDisplay == nullptr) {
     throw std::runtime_error("eglGetPlatformDisplayEXT is not available");
   }
-  impl->eglDisplay =
+  impl->egl_display =
       getPlatformDisplay(EGL_PLATFORM_SURFACELESS_MESA, EGL_DEFAULT_DISPLAY, nullptr);
-  if (impl->eglDisplay == EGL_NO_DISPLAY) {
+  if (impl->egl_display == EGL_NO_DISPLAY) {
     throw std::runtime_error(eglErrorText("eglGetPlatformDisplayEXT(surfaceless)"));
   }
   EGLint major = 0;
   EGLint minor = 0;
-  if (!eglInitialize(impl->eglDisplay, &major, &minor)) {
+  if (!eglInitialize(impl->egl_display, &major, &minor)) {
     throw std::runtime_error(eglErrorText("eglInitialize"));
   }
-  const char* extensions = eglQueryString(impl->eglDisplay, EGL_EXTENSIONS);
+  const char* extensions = eglQueryString(impl->egl_display, EGL_EXTENSIONS);
   if (!hasExtension(extensions, "EGL_KHR_surfaceless_context")) {
     throw std::runtime_error("EGL_KHR_surfaceless_context is not supported");
   }
@@ -194,21 +194,22 @@ std::unique_ptr<GlContext::Impl> GlContext::Impl::createEgl(std::unique_ptr<Impl
   EGLConfig config = EGL_NO_CONFIG_KHR;
   if (!hasExtension(extensions, "EGL_KHR_no_config_context") &&
       !hasExtension(extensions, "EGL_MESA_configless_context")) {
-    const EGLint configAttributes[] = {EGL_RENDERABLE_TYPE, EGL_OPENGL_BIT, EGL_NONE};
+    const EGLint config_attributes[] = {EGL_RENDERABLE_TYPE, EGL_OPENGL_BIT, EGL_NONE};
     EGLint count = 0;
-    if (!eglChooseConfig(impl->eglDisplay, configAttributes, &config, 1, &count) || count < 1) {
+    if (!eglChooseConfig(impl->egl_display, config_attributes, &config, 1, &count) || count < 1) {
       throw std::runtime_error(eglErrorText("eglChooseConfig"));
     }
   }
-  const EGLint contextAttributes[] = {EGL_CONTEXT_MAJOR_VERSION,
-                                      3,
-                                      EGL_CONTEXT_MINOR_VERSION,
-                                      3,
-                                      EGL_CONTEXT_OPENGL_PROFILE_MASK,
-                                      EGL_CONTEXT_OPENGL_CORE_PROFILE_BIT,
-                                      EGL_NONE};
-  impl->eglContext = eglCreateContext(impl->eglDisplay, config, EGL_NO_CONTEXT, contextAttributes);
-  if (impl->eglContext == EGL_NO_CONTEXT) {
+  const EGLint context_attributes[] = {EGL_CONTEXT_MAJOR_VERSION,
+                                       3,
+                                       EGL_CONTEXT_MINOR_VERSION,
+                                       3,
+                                       EGL_CONTEXT_OPENGL_PROFILE_MASK,
+                                       EGL_CONTEXT_OPENGL_CORE_PROFILE_BIT,
+                                       EGL_NONE};
+  impl->egl_context =
+      eglCreateContext(impl->egl_display, config, EGL_NO_CONTEXT, context_attributes);
+  if (impl->egl_context == EGL_NO_CONTEXT) {
     throw std::runtime_error(eglErrorText("eglCreateContext (core profile 3.3)"));
   }
   impl->backend = Backend::kEgl;

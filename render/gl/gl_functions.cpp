@@ -6,12 +6,12 @@
 
 namespace dk::render {
 
-GlFunctions loadGlFunctions(GlProcLoader loader, void* userData) {
+GlFunctions loadGlFunctions(GlProcLoader loader, void* user_data) {
   GlFunctions gl;
   // Casting through void* is how every GL loader works: GetProcAddress returns an untyped
   // pointer, and POSIX guarantees object and function pointers convert losslessly.
 #define DK_RENDER_GL_LOAD(type, name)                                                     \
-  gl.name = reinterpret_cast<type>(loader("gl" #name, userData));                         \
+  gl.name = reinterpret_cast<type>(loader("gl" #name, user_data));                        \
   if (gl.name == nullptr) {                                                               \
     throw std::runtime_error("GL entry point gl" #name " is not provided by the driver"); \
   }

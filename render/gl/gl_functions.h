@@ -84,10 +84,10 @@ struct GlFunctions {
 };
 
 /// Signature shared by OSMesaGetProcAddress and eglGetProcAddress (modulo the return type).
-using GlProcLoader = void* (*)(const char* name, void* userData);
+using GlProcLoader = void* (*)(const char* name, void* user_data);
 
 /// Fills every entry from `loader`; throws std::runtime_error naming the first missing one.
-GlFunctions loadGlFunctions(GlProcLoader loader, void* userData);
+GlFunctions loadGlFunctions(GlProcLoader loader, void* user_data);
 
 /// Throws std::runtime_error naming `what` and the GL error code if glGetError reports one.
 void checkGlError(const GlFunctions& gl, std::string_view what);

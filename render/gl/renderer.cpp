@@ -40,11 +40,11 @@ constexpr double kMediumSpherePixels = 24.0;
 
 // Index-buffered unit mesh with its own instance buffer, in one vertex array object.
 struct InstancedMesh {
-  GLuint vertexArray = 0;
-  GLuint vertexBuffer = 0;
-  GLuint indexBuffer = 0;
-  GLuint instanceBuffer = 0;
-  GLsizei indexCount = 0;
+  GLuint vertex_array = 0;
+  GLuint vertex_buffer = 0;
+  GLuint index_buffer = 0;
+  GLuint instance_buffer = 0;
+  GLsizei index_count = 0;
 };
 
 const ProgramSources& programNamed(std::string_view name) {
@@ -70,45 +70,46 @@ struct Renderer::Impl {
   RendererOptions options;
   RenderTimings timings;
 
-  ShaderProgram meshProgram;
-  ShaderProgram glyphProgram;
-  ShaderProgram screenProgram;
+  ShaderProgram mesh_program;
+  ShaderProgram glyph_program;
+  ShaderProgram screen_program;
 
-  GLuint meshVertexArray = 0;
-  GLuint meshVertexBuffer = 0;
+  GLuint mesh_vertex_array = 0;
+  GLuint mesh_vertex_buffer = 0;
   // Unit glyph meshes: sphere (three levels of detail), cylinder, cone, box.
   std::array<InstancedMesh, 3> spheres;
   InstancedMesh cylinder;
   InstancedMesh cone;
   InstancedMesh box;
-  InstancedMesh screenQuad;
-  InstancedMesh screenDisc;
+  InstancedMesh screen_quad;
+  InstancedMesh screen_disc;
 
   // Render targets, resized on demand: multisampled colour + depth, and the single-sample
   // colour they resolve into. With one sample the first framebuffer is read directly.
-  GLuint drawFramebuffer = 0;
-  GLuint drawColor = 0;
-  GLuint drawDepth = 0;
-  GLuint resolveFramebuffer = 0;
-  GLuint resolveColor = 0;
-  int targetWidth = 0;
-  int targetHeight = 0;
+  GLuint draw_framebuffer = 0;
+  GLuint draw_color = 0;
+  GLuint draw_depth = 0;
+  GLuint resolve_framebuffer = 0;
+  GLuint resolve_color = 0;
+  int target_width = 0;
+  int target_height = 0;
   cv::Mat readback;  // RGBA staging image, reused while the size stays
-  GLint maxRenderbufferSize = 0;
+  GLint max_renderbuffer_size = 0;
 
-  Impl(GlContext& glContext, const RendererOptions& rendererOptions)
-      : context(&madeCurrent(glContext)),
-        gl(&glContext.gl()),
-        options(rendererOptions),
-        meshProgram(glContext, programNamed("mesh")),
-        glyphProgram(glContext, programNamed("glyph")),
-        screenProgram(glContext, programNamed("screen")) {
-    GLint maxSamples = 0;
-    gl->GetIntegerv(GL_MAX_SAMPLES, &maxSamples);
-    gl->GetIntegerv(GL_MAX_RENDERBUFFER_SIZE, &maxRenderbufferSize);
-    if (options.samples < 1 || options.samples > maxSamples) {
-      throw std::invalid_argument("renderer: samples must be in [1, " + std::to_string(maxSamples) +
-                                  "], got " + std::to_string(options.samples));
+  Impl(GlContext& gl_context, const RendererOptions& renderer_options)
+      : context(&madeCurrent(gl_context)),
+        gl(&gl_context.gl()),
+        options(renderer_options),
+        mesh_program(gl_context, programNamed("mesh")),
+        glyph_program(gl_context, programNamed("glyph")),
+        screen_program(gl_context, programNamed("screen")) {
+    GLint max_samples = 0;
+    gl->GetIntegerv(GL_MAX_SAMPLES, &max_samples);
+    gl->GetIntegerv(GL_MAX_RENDERBUFFER_SIZE, &max_renderbuffer_size);
+    if (options.samples < 1 || options.samples > max_samples) {
+      throw std::invalid_argument("renderer: samples must be in [1, " +
+                                  std::to_string(max_samples) + "], got " +
+                                  std::to_string(options.samples));
     }
     makeMeshBuffers();
     spheres[0] = makeGlyph(unitSphereMesh(1));
@@ -118,11 +119,11 @@ struct Renderer::Impl {
     cone = makeGlyph(unitConeMesh(32));
     box = makeGlyph(unitCubeMesh());
     makeScreenMeshes();
-    gl->GenFramebuffers(1, &drawFramebuffer);
-    gl->GenFramebuffers(1, &resolveFramebuffer);
-    gl->GenRenderbuffers(1, &drawColor);
-    gl->GenRenderbuffers(1, &drawDepth);
-    gl->GenRenderbuffers(1, &resolveColor);
+    gl->GenFramebuffers(1, &draw_framebuffer);
+    gl->GenFramebuffers(1, &resolve_framebuffer);
+    gl->GenRenderbuffers(1, &draw_color);
+    gl->GenRenderbuffers(1, &draw_depth);
+    gl->GenRenderbuffers(1, &resolve_color);
     checkGlError(*gl, "renderer set-up");
   }
 
@@ -137,22 +138,22 @@ struct Renderer::Impl {
     } catch (const std::exception&) {
       return;
     }
-    gl->DeleteFramebuffers(1, &drawFramebuffer);
-    gl->DeleteFramebuffers(1, &resolveFramebuffer);
-    const GLuint renderbuffers[] = {drawColor, drawDepth, resolveColor};
+    gl->DeleteFramebuffers(1, &draw_framebuffer);
+    gl->DeleteFramebuffers(1, &resolve_framebuffer);
+    const GLuint renderbuffers[] = {draw_color, draw_depth, resolve_color};
     gl->DeleteRenderbuffers(3, renderbuffers);
-    gl->DeleteVertexArrays(1, &meshVertexArray);
-    gl->DeleteBuffers(1, &meshVertexBuffer);
+    gl->DeleteVertexArrays(1, &mesh_vertex_array);
+    gl->DeleteBuffers(1, &mesh_vertex_buffer);
     for (InstancedMesh* mesh : allInstancedMeshes()) {
-      gl->DeleteVertexArrays(1, &mesh->vertexArray);
-      const GLuint buffers[] = {mesh->vertexBuffer, mesh->indexBuffer, mesh->instanceBuffer};
+      gl->DeleteVertexArrays(1, &mesh->vertex_array);
+      const GLuint buffers[] = {mesh->vertex_buffer, mesh->index_buffer, mesh->instance_buffer};
       gl->DeleteBuffers(3, buffers);
     }
   }
 
   std::vector<InstancedMesh*> allInstancedMeshes() {
-    return {&spheres[0], &spheres[1], &spheres[2], &cylinder,
-            &cone,       &box,        &screenQuad, &screenDisc};
+    return {&spheres[0], &spheres[1], &spheres[2],  &cylinder,
+            &cone,       &box,        &screen_quad, &screen_disc};
   }
 
   void attribute(GLuint location, GLint size, GLenum type, GLboolean normalized, GLsizei stride,
@@ -164,10 +165,10 @@ struct Renderer::Impl {
   }
 
   void makeMeshBuffers() {
-    gl->GenVertexArrays(1, &meshVertexArray);
-    gl->GenBuffers(1, &meshVertexBuffer);
-    gl->BindVertexArray(meshVertexArray);
-    gl->BindBuffer(GL_ARRAY_BUFFER, meshVertexBuffer);
+    gl->GenVertexArrays(1, &mesh_vertex_array);
+    gl->GenBuffers(1, &mesh_vertex_buffer);
+    gl->BindVertexArray(mesh_vertex_array);
+    gl->BindBuffer(GL_ARRAY_BUFFER, mesh_vertex_buffer);
     const GLsizei stride = sizeof(SoupVertex);
     attribute(0, 3, GL_FLOAT, GL_FALSE, stride, offsetof(SoupVertex, position), 0);
     attribute(1, 3, GL_FLOAT, GL_FALSE, stride, offsetof(SoupVertex, normal), 0);
@@ -178,19 +179,19 @@ struct Renderer::Impl {
   InstancedMesh makeInstanced(const std::vector<float>& vertices,
                               const std::vector<GLuint>& indices) {
     InstancedMesh mesh;
-    gl->GenVertexArrays(1, &mesh.vertexArray);
-    gl->GenBuffers(1, &mesh.vertexBuffer);
-    gl->GenBuffers(1, &mesh.indexBuffer);
-    gl->GenBuffers(1, &mesh.instanceBuffer);
-    gl->BindVertexArray(mesh.vertexArray);
-    gl->BindBuffer(GL_ARRAY_BUFFER, mesh.vertexBuffer);
+    gl->GenVertexArrays(1, &mesh.vertex_array);
+    gl->GenBuffers(1, &mesh.vertex_buffer);
+    gl->GenBuffers(1, &mesh.index_buffer);
+    gl->GenBuffers(1, &mesh.instance_buffer);
+    gl->BindVertexArray(mesh.vertex_array);
+    gl->BindBuffer(GL_ARRAY_BUFFER, mesh.vertex_buffer);
     gl->BufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(vertices.size() * sizeof(float)),
                    vertices.data(), GL_STATIC_DRAW);
-    gl->BindBuffer(GL_ELEMENT_ARRAY_BUFFER, mesh.indexBuffer);
+    gl->BindBuffer(GL_ELEMENT_ARRAY_BUFFER, mesh.index_buffer);
     gl->BufferData(GL_ELEMENT_ARRAY_BUFFER,
                    static_cast<GLsizeiptr>(indices.size() * sizeof(GLuint)), indices.data(),
                    GL_STATIC_DRAW);
-    mesh.indexCount = static_cast<GLsizei>(indices.size());
+    mesh.index_count = static_cast<GLsizei>(indices.size());
     return mesh;  // the vertex array stays bound for the caller to describe its attributes
   }
 
@@ -199,23 +200,23 @@ struct Renderer::Impl {
     vertices.reserve(static_cast<size_t>(unit.vertices.rows()) * 6);
     for (Eigen::Index v = 0; v < unit.vertices.rows(); ++v) {
       for (int k = 0; k < 3; ++k) vertices.push_back(static_cast<float>(unit.vertices(v, k)));
-      for (int k = 0; k < 3; ++k) vertices.push_back(static_cast<float>(unit.vertexNormals(v, k)));
+      for (int k = 0; k < 3; ++k) vertices.push_back(static_cast<float>(unit.vertex_normals(v, k)));
     }
     std::vector<GLuint> indices(unit.triangles.data(),
                                 unit.triangles.data() + unit.triangles.size());
     InstancedMesh mesh = makeInstanced(vertices, indices);
-    const GLsizei vertexStride = 6 * sizeof(float);
-    attribute(0, 3, GL_FLOAT, GL_FALSE, vertexStride, 0, 0);
-    attribute(1, 3, GL_FLOAT, GL_FALSE, vertexStride, 3 * sizeof(float), 0);
-    gl->BindBuffer(GL_ARRAY_BUFFER, mesh.instanceBuffer);
+    const GLsizei vertex_stride = 6 * sizeof(float);
+    attribute(0, 3, GL_FLOAT, GL_FALSE, vertex_stride, 0, 0);
+    attribute(1, 3, GL_FLOAT, GL_FALSE, vertex_stride, 3 * sizeof(float), 0);
+    gl->BindBuffer(GL_ARRAY_BUFFER, mesh.instance_buffer);
     const GLsizei stride = sizeof(GlyphInstance);
     for (GLuint row = 0; row < 3; ++row) {
       attribute(2 + row, 4, GL_FLOAT, GL_FALSE, stride,
-                offsetof(GlyphInstance, modelRows) + 4 * row * sizeof(float), 1);
+                offsetof(GlyphInstance, model_rows) + 4 * row * sizeof(float), 1);
     }
     for (GLuint column = 0; column < 3; ++column) {
       attribute(5 + column, 3, GL_FLOAT, GL_FALSE, stride,
-                offsetof(GlyphInstance, normalColumns) + 3 * column * sizeof(float), 1);
+                offsetof(GlyphInstance, normal_columns) + 3 * column * sizeof(float), 1);
     }
     attribute(8, 4, GL_UNSIGNED_BYTE, GL_TRUE, stride, offsetof(GlyphInstance, color), 1);
     gl->BindVertexArray(0);
@@ -225,11 +226,11 @@ struct Renderer::Impl {
   InstancedMesh makeScreen(const std::vector<float>& corners, const std::vector<GLuint>& indices) {
     InstancedMesh mesh = makeInstanced(corners, indices);
     attribute(0, 3, GL_FLOAT, GL_FALSE, 3 * sizeof(float), 0, 0);
-    gl->BindBuffer(GL_ARRAY_BUFFER, mesh.instanceBuffer);
+    gl->BindBuffer(GL_ARRAY_BUFFER, mesh.instance_buffer);
     const GLsizei stride = sizeof(ScreenInstance);
     attribute(1, 3, GL_FLOAT, GL_FALSE, stride, offsetof(ScreenInstance, start), 1);
     attribute(2, 3, GL_FLOAT, GL_FALSE, stride, offsetof(ScreenInstance, end), 1);
-    attribute(3, 1, GL_FLOAT, GL_FALSE, stride, offsetof(ScreenInstance, halfWidthPixels), 1);
+    attribute(3, 1, GL_FLOAT, GL_FALSE, stride, offsetof(ScreenInstance, half_width_pixels), 1);
     attribute(4, 4, GL_UNSIGNED_BYTE, GL_TRUE, stride, offsetof(ScreenInstance, color), 1);
     gl->BindVertexArray(0);
     return mesh;
@@ -238,7 +239,7 @@ struct Renderer::Impl {
   void makeScreenMeshes() {
     // Quad corners (t, u, v): square caps, half a width beyond each end, so that segments
     // meeting at a point join without a notch.
-    screenQuad = makeScreen({0, -1, -1, 0, 1, -1, 1, 1, 1, 1, -1, 1}, {0, 1, 2, 0, 2, 3});
+    screen_quad = makeScreen({0, -1, -1, 0, 1, -1, 1, 1, 1, 1, -1, 1}, {0, 1, 2, 0, 2, 3});
     // A 32-gon: its edges are real geometry, so multisampling smooths them like any other.
     constexpr int kSides = 32;
     constexpr double kPi = 3.14159265358979323846;
@@ -251,15 +252,15 @@ struct Renderer::Impl {
       fan.insert(fan.end(),
                  {0u, static_cast<GLuint>(1 + i), static_cast<GLuint>(1 + (i + 1) % kSides)});
     }
-    screenDisc = makeScreen(disc, fan);
+    screen_disc = makeScreen(disc, fan);
   }
 
   void resizeTargets(int width, int height) {
-    if (width == targetWidth && height == targetHeight) return;
+    if (width == target_width && height == target_height) return;
     // Storage is respecified in place: the same GL names serve every size, so nothing leaks
     // however many sizes a process renders.
     const int samples = options.samples;
-    gl->BindRenderbuffer(GL_RENDERBUFFER, drawColor);
+    gl->BindRenderbuffer(GL_RENDERBUFFER, draw_color);
     if (samples > 1) {
       gl->RenderbufferStorageMultisample(GL_RENDERBUFFER, samples, GL_RGBA8, width, height);
       GLint actual = 0;
@@ -272,29 +273,29 @@ struct Renderer::Impl {
     } else {
       gl->RenderbufferStorage(GL_RENDERBUFFER, GL_RGBA8, width, height);
     }
-    gl->BindRenderbuffer(GL_RENDERBUFFER, drawDepth);
+    gl->BindRenderbuffer(GL_RENDERBUFFER, draw_depth);
     if (samples > 1) {
       gl->RenderbufferStorageMultisample(GL_RENDERBUFFER, samples, GL_DEPTH_COMPONENT24, width,
                                          height);
     } else {
       gl->RenderbufferStorage(GL_RENDERBUFFER, GL_DEPTH_COMPONENT24, width, height);
     }
-    gl->BindFramebuffer(GL_FRAMEBUFFER, drawFramebuffer);
-    gl->FramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, drawColor);
-    gl->FramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_RENDERBUFFER, drawDepth);
+    gl->BindFramebuffer(GL_FRAMEBUFFER, draw_framebuffer);
+    gl->FramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, draw_color);
+    gl->FramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_RENDERBUFFER, draw_depth);
     checkComplete("draw framebuffer");
     if (samples > 1) {
-      gl->BindRenderbuffer(GL_RENDERBUFFER, resolveColor);
+      gl->BindRenderbuffer(GL_RENDERBUFFER, resolve_color);
       gl->RenderbufferStorage(GL_RENDERBUFFER, GL_RGBA8, width, height);
-      gl->BindFramebuffer(GL_FRAMEBUFFER, resolveFramebuffer);
+      gl->BindFramebuffer(GL_FRAMEBUFFER, resolve_framebuffer);
       gl->FramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER,
-                                  resolveColor);
+                                  resolve_color);
       checkComplete("resolve framebuffer");
     }
     gl->BindRenderbuffer(GL_RENDERBUFFER, 0);
     checkGlError(*gl, "resizing render targets");
-    targetWidth = width;
-    targetHeight = height;
+    target_width = width;
+    target_height = height;
   }
 
   void checkComplete(const char* what) const {
@@ -322,69 +323,71 @@ struct Renderer::Impl {
   }
 
   void drawMesh(const MeshDraw& draw) const {
-    gl->Uniform1f(meshProgram.uniform("uOpacity"), draw.opacity);
-    gl->Uniform1f(meshProgram.uniform("uWireframeWidth"), draw.wireframeWidth);
-    gl->Uniform3f(meshProgram.uniform("uWireframeColor"), draw.wireframeColor[0],
-                  draw.wireframeColor[1], draw.wireframeColor[2]);
+    gl->Uniform1f(mesh_program.uniform("uOpacity"), draw.opacity);
+    gl->Uniform1f(mesh_program.uniform("uWireframeWidth"), draw.wireframe_width);
+    gl->Uniform3f(mesh_program.uniform("uWireframeColor"), draw.wireframe_color[0],
+                  draw.wireframe_color[1], draw.wireframe_color[2]);
     gl->DrawArrays(GL_TRIANGLES, draw.first, draw.count);
   }
 
   void drawInstanced(const InstancedMesh& mesh, size_t instances) const {
     if (instances == 0) return;
-    gl->BindVertexArray(mesh.vertexArray);
-    gl->DrawElementsInstanced(GL_TRIANGLES, mesh.indexCount, GL_UNSIGNED_INT, nullptr,
+    gl->BindVertexArray(mesh.vertex_array);
+    gl->DrawElementsInstanced(GL_TRIANGLES, mesh.index_count, GL_UNSIGNED_INT, nullptr,
                               static_cast<GLsizei>(instances));
   }
 
   cv::Mat render(const Scene& scene, const Camera& camera, int width, int height) {
-    if (width < 1 || height < 1 || width > maxRenderbufferSize || height > maxRenderbufferSize) {
+    if (width < 1 || height < 1 || width > max_renderbuffer_size ||
+        height > max_renderbuffer_size) {
       throw std::invalid_argument("renderer: image size " + std::to_string(width) + "x" +
                                   std::to_string(height) + " outside [1, " +
-                                  std::to_string(maxRenderbufferSize) + "]");
+                                  std::to_string(max_renderbuffer_size) + "]");
     }
-    const auto prepareStart = Clock::now();
+    const auto prepare_start = Clock::now();
     // Flattening validates the scene, so bad input throws before any GL state changes.
     SceneGeometry geometry = buildSceneGeometry(scene);
     context->makeCurrent();
     resizeTargets(width, height);
 
-    const Eigen::Matrix4d viewD = camera.viewMatrix(width, height);
+    const Eigen::Matrix4d view_d = camera.viewMatrix(width, height);
     // Flipping y in clip space makes GL's bottom-up rows come out top-down, as images are
     // stored, so the read needs no flip; it also mirrors the winding, hence GL_CW below.
-    Eigen::Matrix4d flipY = Eigen::Matrix4d::Identity();
-    flipY(1, 1) = -1.0;
-    const Eigen::Matrix4d projectionD = flipY * camera.projectionMatrix(width, height);
-    const Eigen::Matrix4f view = toFloat(viewD);
-    const Eigen::Matrix4f projection = toFloat(projectionD);
+    Eigen::Matrix4d flip_y = Eigen::Matrix4d::Identity();
+    flip_y(1, 1) = -1.0;
+    const Eigen::Matrix4d projection_d = flip_y * camera.projectionMatrix(width, height);
+    const Eigen::Matrix4f view = toFloat(view_d);
+    const Eigen::Matrix4f projection = toFloat(projection_d);
 
-    std::array<std::vector<GlyphInstance>, 3> sphereLevels;
-    const double pixelsPerUnitAtDepthOne =
+    std::array<std::vector<GlyphInstance>, 3> sphere_levels;
+    const double pixels_per_unit_at_depth_one =
         0.5 * height * camera.projectionMatrix(width, height)(1, 1);
     for (const GlyphInstance& sphere : geometry.glyphs[kGlyphSphere]) {
-      const Eigen::Vector3d center(sphere.modelRows[3], sphere.modelRows[7], sphere.modelRows[11]);
-      const double depth = -(viewD * center.homogeneous()).z();
-      const double radiusPixels =
-          depth > 0.0 ? sphere.modelRows[0] * pixelsPerUnitAtDepthOne / depth : 1e9;
-      const int level = radiusPixels < kCoarseSpherePixels   ? 0
-                        : radiusPixels < kMediumSpherePixels ? 1
-                                                             : 2;
-      sphereLevels[static_cast<size_t>(level)].push_back(sphere);
+      const Eigen::Vector3d center(sphere.model_rows[3], sphere.model_rows[7],
+                                   sphere.model_rows[11]);
+      const double depth = -(view_d * center.homogeneous()).z();
+      const double radius_pixels =
+          depth > 0.0 ? sphere.model_rows[0] * pixels_per_unit_at_depth_one / depth : 1e9;
+      const int level = radius_pixels < kCoarseSpherePixels   ? 0
+                        : radius_pixels < kMediumSpherePixels ? 1
+                                                              : 2;
+      sphere_levels[static_cast<size_t>(level)].push_back(sphere);
     }
 
-    upload(meshVertexBuffer, geometry.meshVertices);
+    upload(mesh_vertex_buffer, geometry.mesh_vertices);
     for (size_t level = 0; level < 3; ++level)
-      upload(spheres[level].instanceBuffer, sphereLevels[level]);
-    upload(cylinder.instanceBuffer, geometry.glyphs[kGlyphCylinder]);
-    upload(cone.instanceBuffer, geometry.glyphs[kGlyphCone]);
-    upload(box.instanceBuffer, geometry.glyphs[kGlyphBox]);
-    upload(screenQuad.instanceBuffer, geometry.screenSegments);
-    upload(screenDisc.instanceBuffer, geometry.screenPoints);
-    timings.prepareMs = millisecondsSince(prepareStart);
+      upload(spheres[level].instance_buffer, sphere_levels[level]);
+    upload(cylinder.instance_buffer, geometry.glyphs[kGlyphCylinder]);
+    upload(cone.instance_buffer, geometry.glyphs[kGlyphCone]);
+    upload(box.instance_buffer, geometry.glyphs[kGlyphBox]);
+    upload(screen_quad.instance_buffer, geometry.screen_segments);
+    upload(screen_disc.instance_buffer, geometry.screen_points);
+    timings.prepare_ms = millisecondsSince(prepare_start);
 
-    const auto drawStart = Clock::now();
-    gl->BindFramebuffer(GL_FRAMEBUFFER, drawFramebuffer);
-    const GLenum colorAttachment = GL_COLOR_ATTACHMENT0;
-    gl->DrawBuffers(1, &colorAttachment);
+    const auto draw_start = Clock::now();
+    gl->BindFramebuffer(GL_FRAMEBUFFER, draw_framebuffer);
+    const GLenum color_attachment = GL_COLOR_ATTACHMENT0;
+    gl->DrawBuffers(1, &color_attachment);
     gl->Viewport(0, 0, width, height);
     gl->ColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
     gl->DepthMask(GL_TRUE);
@@ -400,9 +403,9 @@ struct Renderer::Impl {
 
     // Opaque meshes.
     std::vector<const MeshDraw*> transparent;
-    setCommonUniforms(meshProgram, view, projection);
-    gl->BindVertexArray(meshVertexArray);
-    for (const MeshDraw& draw : geometry.meshDraws) {
+    setCommonUniforms(mesh_program, view, projection);
+    gl->BindVertexArray(mesh_vertex_array);
+    for (const MeshDraw& draw : geometry.mesh_draws) {
       if (draw.opacity >= 1.0f) {
         drawMesh(draw);
       } else if (draw.opacity > 0.0f) {
@@ -411,33 +414,33 @@ struct Renderer::Impl {
     }
 
     // Glyphs.
-    setCommonUniforms(glyphProgram, view, projection);
-    gl->Uniform1f(glyphProgram.uniform("uOpacity"), 1.0f);
-    gl->Uniform1f(glyphProgram.uniform("uWireframeWidth"), 0.0f);
-    gl->Uniform3f(glyphProgram.uniform("uWireframeColor"), 0.0f, 0.0f, 0.0f);
+    setCommonUniforms(glyph_program, view, projection);
+    gl->Uniform1f(glyph_program.uniform("uOpacity"), 1.0f);
+    gl->Uniform1f(glyph_program.uniform("uWireframeWidth"), 0.0f);
+    gl->Uniform3f(glyph_program.uniform("uWireframeColor"), 0.0f, 0.0f, 0.0f);
     for (size_t level = 0; level < 3; ++level)
-      drawInstanced(spheres[level], sphereLevels[level].size());
+      drawInstanced(spheres[level], sphere_levels[level].size());
     drawInstanced(cylinder, geometry.glyphs[kGlyphCylinder].size());
     drawInstanced(cone, geometry.glyphs[kGlyphCone].size());
     drawInstanced(box, geometry.glyphs[kGlyphBox].size());
 
     // Pixel-sized segments and points.
-    setCommonUniforms(screenProgram, view, projection);
-    gl->Uniform2f(screenProgram.uniform("uViewportPixels"), static_cast<float>(width),
+    setCommonUniforms(screen_program, view, projection);
+    gl->Uniform2f(screen_program.uniform("uViewportPixels"), static_cast<float>(width),
                   static_cast<float>(height));
-    gl->Uniform1f(screenProgram.uniform("uDepthBias"), kScreenDepthBias);
-    drawInstanced(screenQuad, geometry.screenSegments.size());
-    drawInstanced(screenDisc, geometry.screenPoints.size());
+    gl->Uniform1f(screen_program.uniform("uDepthBias"), kScreenDepthBias);
+    drawInstanced(screen_quad, geometry.screen_segments.size());
+    drawInstanced(screen_disc, geometry.screen_points.size());
 
     // Transparent meshes last, farthest first, without writing depth so that all of them show
     // through each other. Back faces before front faces gives convex shells the right order.
     if (!transparent.empty()) {
       std::stable_sort(
           transparent.begin(), transparent.end(), [&](const MeshDraw* a, const MeshDraw* b) {
-            return (viewD * a->center.homogeneous()).z() < (viewD * b->center.homogeneous()).z();
+            return (view_d * a->center.homogeneous()).z() < (view_d * b->center.homogeneous()).z();
           });
-      setCommonUniforms(meshProgram, view, projection);
-      gl->BindVertexArray(meshVertexArray);
+      setCommonUniforms(mesh_program, view, projection);
+      gl->BindVertexArray(mesh_vertex_array);
       gl->Enable(GL_BLEND);
       gl->BlendFuncSeparate(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA, GL_ONE, GL_ONE_MINUS_SRC_ALPHA);
       gl->DepthMask(GL_FALSE);
@@ -454,33 +457,33 @@ struct Renderer::Impl {
     }
     gl->BindVertexArray(0);
 
-    GLuint readFramebuffer = drawFramebuffer;
+    GLuint read_framebuffer = draw_framebuffer;
     if (options.samples > 1) {
-      gl->BindFramebuffer(GL_READ_FRAMEBUFFER, drawFramebuffer);
-      gl->BindFramebuffer(GL_DRAW_FRAMEBUFFER, resolveFramebuffer);
+      gl->BindFramebuffer(GL_READ_FRAMEBUFFER, draw_framebuffer);
+      gl->BindFramebuffer(GL_DRAW_FRAMEBUFFER, resolve_framebuffer);
       gl->BlitFramebuffer(0, 0, width, height, 0, 0, width, height, GL_COLOR_BUFFER_BIT,
                           GL_NEAREST);
-      readFramebuffer = resolveFramebuffer;
+      read_framebuffer = resolve_framebuffer;
     }
     gl->Finish();
-    timings.drawMs = millisecondsSince(drawStart);
+    timings.draw_ms = millisecondsSince(draw_start);
 
-    const auto readStart = Clock::now();
+    const auto read_start = Clock::now();
     // RGBA matches the renderbuffer, so llvmpipe copies rows as they are (0.08 ms at 1024^2,
     // against 0.7 ms for a GL_BGR read that swizzles pixel by pixel); OpenCV then drops alpha
     // and swaps channels in 0.1 ms.
     readback.create(height, width, CV_8UC4);
-    gl->BindFramebuffer(GL_READ_FRAMEBUFFER, readFramebuffer);
+    gl->BindFramebuffer(GL_READ_FRAMEBUFFER, read_framebuffer);
     gl->ReadBuffer(GL_COLOR_ATTACHMENT0);
     gl->PixelStorei(GL_PACK_ALIGNMENT, 4);
     gl->ReadPixels(0, 0, width, height, GL_RGBA, GL_UNSIGNED_BYTE, readback.data);
     cv::Mat image;
     cv::cvtColor(readback, image, cv::COLOR_RGBA2BGR);
-    timings.readbackMs = millisecondsSince(readStart);
+    timings.readback_ms = millisecondsSince(read_start);
     // The resolve left the single-sample target bound for drawing; rebind the multisampled one
     // for both reading and drawing so nothing issued later lands, un-anti-aliased, in the
     // resolve target.
-    gl->BindFramebuffer(GL_FRAMEBUFFER, drawFramebuffer);
+    gl->BindFramebuffer(GL_FRAMEBUFFER, draw_framebuffer);
     checkGlError(*gl, "render");
     return image;
   }

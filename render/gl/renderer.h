@@ -21,9 +21,9 @@ struct RendererOptions {
 
 /// Wall-clock time of the phases of the last render, milliseconds.
 struct RenderTimings {
-  double prepareMs = 0.0;   ///< flattening the scene and uploading it
-  double drawMs = 0.0;      ///< drawing and the multisample resolve, until the GPU is idle
-  double readbackMs = 0.0;  ///< glReadPixels into the image
+  double prepare_ms = 0.0;   ///< flattening the scene and uploading it
+  double draw_ms = 0.0;      ///< drawing and the multisample resolve, until the GPU is idle
+  double readback_ms = 0.0;  ///< glReadPixels into the image
 };
 
 /// Renders scenes with one GL context. Reusable across any number of scenes and image sizes:

@@ -24,11 +24,11 @@ GLenum stageOf(std::string_view name) {
 
 // The info log of a shader or a program, read with its pair of GL entry points.
 template <typename GetIv, typename GetInfoLog>
-std::string infoLog(GLuint object, GetIv getIv, GetInfoLog getInfoLog) {
+std::string infoLog(GLuint object, GetIv get_iv, GetInfoLog get_info_log) {
   GLint length = 0;
-  getIv(object, GL_INFO_LOG_LENGTH, &length);
+  get_iv(object, GL_INFO_LOG_LENGTH, &length);
   std::string log(static_cast<size_t>(std::max(length, 1)), '\0');
-  getInfoLog(object, length, nullptr, log.data());
+  get_info_log(object, length, nullptr, log.data());
   return log;
 }
 
@@ -69,10 +69,10 @@ void compileShaderFile(const GlContext& context, std::string_view name) {
 ShaderProgram::ShaderProgram(const GlContext& context, const ProgramSources& sources)
     : context_(&context) {
   const GlFunctions& gl = context.gl();
-  const GLuint vertex = compile(gl, sources.vertexShader);
+  const GLuint vertex = compile(gl, sources.vertex_shader);
   GLuint fragment = 0;
   try {
-    fragment = compile(gl, sources.fragmentShader);
+    fragment = compile(gl, sources.fragment_shader);
   } catch (...) {
     gl.DeleteShader(vertex);
     throw;
@@ -93,8 +93,8 @@ ShaderProgram::ShaderProgram(const GlContext& context, const ProgramSources& sou
     gl.DeleteProgram(id_);
     id_ = 0;
     throw std::runtime_error("program " + std::string(sources.name) + " (" +
-                             std::string(sources.vertexShader) + " + " +
-                             std::string(sources.fragmentShader) + ") does not link: " + log);
+                             std::string(sources.vertex_shader) + " + " +
+                             std::string(sources.fragment_shader) + ") does not link: " + log);
   }
 }
 

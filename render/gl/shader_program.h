@@ -11,8 +11,8 @@ class GlContext;
 /// The two shader files that make one program.
 struct ProgramSources {
   std::string_view name;            ///< what the renderer calls the program
-  std::string_view vertexShader;    ///< embedded file name, e.g. "mesh.vert"
-  std::string_view fragmentShader;  ///< embedded file name, e.g. "lit.frag"
+  std::string_view vertex_shader;   ///< embedded file name, e.g. "mesh.vert"
+  std::string_view fragment_shader;  ///< embedded file name, e.g. "lit.frag"
 };
 
 /// Every program the renderer links; each embedded shader file appears in at least one.

@@ -30,9 +30,9 @@ std::vector<double> niceTicks(double min, double max, int target) {
   // the one whose tick count inside [min, max] is nearest the target wins (ties: more ticks).
   // m is kept as an integer of tenths and values as integer multiples divided by an exact power
   // of ten, so that 0.6 comes out as 0.6 and not 0.6000000000000001.
-  const int baseExponent = static_cast<int>(std::floor(std::log10((max - min) / target)));
-  long bestCount = -1;
-  for (int exponent = baseExponent - 1; exponent <= baseExponent + 1; ++exponent) {
+  const int base_exponent = static_cast<int>(std::floor(std::log10((max - min) / target)));
+  long best_count = -1;
+  for (int exponent = base_exponent - 1; exponent <= base_exponent + 1; ++exponent) {
     for (int tenths : {10, 20, 25, 50}) {
       const int e = exponent - 1;  // step = tenths * 10^e
       const double scale = std::pow(10.0, std::abs(e));
@@ -43,10 +43,10 @@ std::vector<double> niceTicks(double min, double max, int target) {
       const double last = std::floor((max + tolerance) / step);
       const long count = static_cast<long>(last - first) + 1;
       const bool better =
-          bestCount < 0 || std::abs(count - target) < std::abs(bestCount - target) ||
-          (std::abs(count - target) == std::abs(bestCount - target) && count > bestCount);
+          best_count < 0 || std::abs(count - target) < std::abs(best_count - target) ||
+          (std::abs(count - target) == std::abs(best_count - target) && count > best_count);
       if (count < 2 || !better) continue;
-      bestCount = count;
+      best_count = count;
       ticks.clear();
       for (double i = first; i <= last; i += 1.0) {
         const double v = value(i);
@@ -88,52 +88,52 @@ void drawColorBar(cv::Mat& image, const cv::Rect& region, const ColorBarOptions&
     throw std::invalid_argument("color bar: range needs min < max");
   }
   const double size =
-      options.textSizePx > 0.0 ? options.textSizePx : scaledTextSize(image.size(), 0.025, 10.0);
+      options.text_size_px > 0.0 ? options.text_size_px : scaledTextSize(image.size(), 0.025, 10.0);
   // Everything is drawn onto a view of the region, so nothing spills outside it.
   const cv::Rect clipped = region & cv::Rect(0, 0, image.cols, image.rows);
   if (clipped.empty()) return;
   cv::Mat canvas = image(region & cv::Rect(0, 0, image.cols, image.rows));
   const cv::Point shift = region.tl() - clipped.tl();  // region origin in canvas coordinates
 
-  TextStyle labelStyle;
-  labelStyle.sizePx = size;
-  labelStyle.color = options.textColor;
-  TextStyle tickStyle = labelStyle;
-  tickStyle.sizePx = 0.85 * size;
+  TextStyle label_style;
+  label_style.size_px = size;
+  label_style.color = options.text_color;
+  TextStyle tick_style = label_style;
+  tick_style.size_px = 0.85 * size;
 
   const std::vector<double> ticks =
-      niceTicks(options.range.min, options.range.max, options.targetTicks);
+      niceTicks(options.range.min, options.range.max, options.target_ticks);
   const double step = tickStep(ticks, options.range.min, options.range.max);
   std::vector<std::string> labels;
-  int widestLabel = 0;
+  int widest_label = 0;
   for (double tick : ticks) {
     labels.push_back(formatTick(tick, step));
-    widestLabel = std::max(widestLabel, text.measure(labels.back(), tickStyle).width);
+    widest_label = std::max(widest_label, text.measure(labels.back(), tick_style).width);
   }
-  const TextExtent tickExtent = text.measure("0", tickStyle);
-  const int tickLength = std::max(3, static_cast<int>(std::lround(0.35 * size)));
+  const TextExtent tick_extent = text.measure("0", tick_style);
+  const int tick_length = std::max(3, static_cast<int>(std::lround(0.35 * size)));
   const int gap = std::max(2, static_cast<int>(std::lround(0.25 * size)));
-  const cv::Scalar ink = bgrScalar(options.textColor);
-  const int labelHeight =
-      options.label.empty() ? 0 : text.measure(options.label, labelStyle).height() + gap;
+  const cv::Scalar ink = bgrScalar(options.text_color);
+  const int label_height =
+      options.label.empty() ? 0 : text.measure(options.label, label_style).height() + gap;
 
   cv::Rect bar;
   const bool vertical = options.orientation == Orientation::kVertical;
   if (vertical) {
     const int width = std::max(6, static_cast<int>(std::lround(1.1 * size)));
-    const int top = labelHeight + tickExtent.height() / 2 + 1;
-    const int bottom = region.height - tickExtent.height() / 2 - 1;
+    const int top = label_height + tick_extent.height() / 2 + 1;
+    const int bottom = region.height - tick_extent.height() / 2 - 1;
     bar = cv::Rect(shift.x + 1, shift.y + top, width, std::max(1, bottom - top));
   } else {
     const int height = std::max(6, static_cast<int>(std::lround(1.1 * size)));
-    const int inset = widestLabel / 2 + 1;
-    bar = cv::Rect(shift.x + inset, shift.y + labelHeight, std::max(1, region.width - 2 * inset),
+    const int inset = widest_label / 2 + 1;
+    bar = cv::Rect(shift.x + inset, shift.y + label_height, std::max(1, region.width - 2 * inset),
                    height);
   }
   if (!options.label.empty()) {
-    TextStyle style = labelStyle;
-    style.vAlign = VAlign::kTop;
-    style.hAlign = vertical ? HAlign::kLeft : HAlign::kCenter;
+    TextStyle style = label_style;
+    style.v_align = VAlign::kTop;
+    style.h_align = vertical ? HAlign::kLeft : HAlign::kCenter;
     const double x = vertical ? shift.x : shift.x + 0.5 * region.width;
     text.draw(canvas, options.label, cv::Point2d(x, shift.y), style);
   }
@@ -162,20 +162,20 @@ void drawColorBar(cv::Mat& image, const cv::Rect& region, const ColorBarOptions&
 
   for (size_t k = 0; k < ticks.size(); ++k) {
     const double t = (ticks[k] - options.range.min) / (options.range.max - options.range.min);
-    TextStyle style = tickStyle;
+    TextStyle style = tick_style;
     if (vertical) {
       const int y = bar.y + bar.height - 1 - static_cast<int>(std::lround(t * (bar.height - 1)));
       const int x0 = bar.x + bar.width;
-      cv::line(canvas, {x0, y}, {x0 + tickLength, y}, ink, 1, cv::LINE_8);
-      style.vAlign = VAlign::kMiddle;
-      text.draw(canvas, labels[k], cv::Point2d(x0 + tickLength + gap, y), style);
+      cv::line(canvas, {x0, y}, {x0 + tick_length, y}, ink, 1, cv::LINE_8);
+      style.v_align = VAlign::kMiddle;
+      text.draw(canvas, labels[k], cv::Point2d(x0 + tick_length + gap, y), style);
     } else {
       const int x = bar.x + static_cast<int>(std::lround(t * (bar.width - 1)));
       const int y0 = bar.y + bar.height;
-      cv::line(canvas, {x, y0}, {x, y0 + tickLength}, ink, 1, cv::LINE_8);
-      style.vAlign = VAlign::kTop;
-      style.hAlign = HAlign::kCenter;
-      text.draw(canvas, labels[k], cv::Point2d(x, y0 + tickLength + gap), style);
+      cv::line(canvas, {x, y0}, {x, y0 + tick_length}, ink, 1, cv::LINE_8);
+      style.v_align = VAlign::kTop;
+      style.h_align = HAlign::kCenter;
+      text.draw(canvas, labels[k], cv::Point2d(x, y0 + tick_length + gap), style);
     }
   }
 }

@@ -24,9 +24,9 @@ struct ColorBarOptions {
   ScalarRange range;                       ///< values at the two ends
   std::string label;                       ///< the quantity's name (and unit), above the strip
   Orientation orientation = Orientation::kVertical;  ///< strip direction
-  int targetTicks = 5;                               ///< about this many ticks, at round values
-  double textSizePx = 0.0;  ///< 0 scales with the image: 2.5% of its shorter side, >= 10 px
-  Eigen::Vector3f textColor{0.1f, 0.1f, 0.1f};  ///< labels, ticks and frame, RGB in [0, 1]
+  int target_ticks = 5;                              ///< about this many ticks, at round values
+  double text_size_px = 0.0;  ///< 0 scales with the image: 2.5% of its shorter side, >= 10 px
+  Eigen::Vector3f text_color{0.1f, 0.1f, 0.1f};  ///< labels, ticks and frame, RGB in [0, 1]
 };
 
 /// Draws a colour bar filling `region` of a CV_8UC3 image (clipped to the image). Throws

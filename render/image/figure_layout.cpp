@@ -37,23 +37,23 @@ cv::Mat toBgr(const cv::Mat& image) {
 cv::Mat addTitleBar(const cv::Mat& panel, std::string_view title, TextRenderer& text,
                     const TitleBarOptions& options) {
   const cv::Mat bgr = toBgr(panel);
-  const double size =
-      options.textSizePx > 0.0 ? options.textSizePx : std::max(12.0, std::round(0.04 * bgr.cols));
+  const double size = options.text_size_px > 0.0 ? options.text_size_px
+                                                 : std::max(12.0, std::round(0.04 * bgr.cols));
   TextStyle style;
-  style.sizePx = size;
+  style.size_px = size;
   style.face = options.face;
-  style.color = options.textColor;
-  style.hAlign = options.align;
-  style.vAlign = VAlign::kMiddle;
+  style.color = options.text_color;
+  style.h_align = options.align;
+  style.v_align = VAlign::kMiddle;
   const TextExtent extent = text.measure(title, style);
-  const int barHeight = extent.height() + toPixels(0.6 * size);
-  cv::Mat out(bgr.rows + barHeight, bgr.cols, CV_8UC3, bgrScalar(options.background));
-  bgr.copyTo(out(cv::Rect(0, barHeight, bgr.cols, bgr.rows)));
+  const int bar_height = extent.height() + toPixels(0.6 * size);
+  cv::Mat out(bgr.rows + bar_height, bgr.cols, CV_8UC3, bgrScalar(options.background));
+  bgr.copyTo(out(cv::Rect(0, bar_height, bgr.cols, bgr.rows)));
   const double pad = 0.5 * size;
   const double x = options.align == HAlign::kLeft    ? pad
                    : options.align == HAlign::kRight ? bgr.cols - pad
                                                      : 0.5 * bgr.cols;
-  text.draw(out, title, cv::Point2d(x, 0.5 * barHeight), style);
+  text.draw(out, title, cv::Point2d(x, 0.5 * bar_height), style);
   return out;
 }
 
@@ -61,12 +61,12 @@ cv::Mat composeSheet(const std::vector<cv::Mat>& panels, TextRenderer& text,
                      const SheetOptions& options) {
   if (panels.empty()) throw std::invalid_argument("sheet: no panels");
   std::vector<cv::Mat> cells;
-  int cellWidth = 0;
-  int cellHeight = 0;
+  int cell_width = 0;
+  int cell_height = 0;
   for (const cv::Mat& panel : panels) {
     cells.push_back(toBgr(panel));
-    cellWidth = std::max(cellWidth, cells.back().cols);
-    cellHeight = std::max(cellHeight, cells.back().rows);
+    cell_width = std::max(cell_width, cells.back().cols);
+    cell_height = std::max(cell_height, cells.back().rows);
   }
   const int count = static_cast<int>(cells.size());
   const int columns = std::clamp(
@@ -74,129 +74,129 @@ cv::Mat composeSheet(const std::vector<cv::Mat>& panels, TextRenderer& text,
                           : static_cast<int>(std::ceil(std::sqrt(static_cast<double>(count)))),
       1, count);
   const int rows = (count + columns - 1) / columns;
-  const int gap = std::max(0, options.gapPx);
-  const int margin = std::max(0, options.marginPx);
-  const int gridWidth = columns * cellWidth + (columns - 1) * gap;
-  const int gridHeight = rows * cellHeight + (rows - 1) * gap;
+  const int gap = std::max(0, options.gap_px);
+  const int margin = std::max(0, options.margin_px);
+  const int grid_width = columns * cell_width + (columns - 1) * gap;
+  const int grid_height = rows * cell_height + (rows - 1) * gap;
 
-  const double titleSize = options.titleSizePx > 0.0
-                               ? options.titleSizePx
-                               : std::max(16.0, std::round(0.025 * gridWidth));
-  const double headerSize = options.headerSizePx > 0.0
-                                ? options.headerSizePx
-                                : std::max(12.0, std::round(0.6 * titleSize));
-  TextStyle titleStyle;
-  titleStyle.sizePx = titleSize;
-  titleStyle.face = FontFace::kBold;
-  titleStyle.color = options.textColor;
-  titleStyle.vAlign = VAlign::kTop;
-  TextStyle lineStyle = titleStyle;
-  lineStyle.sizePx = headerSize;
-  lineStyle.face = FontFace::kRegular;
+  const double title_size = options.title_size_px > 0.0
+                                ? options.title_size_px
+                                : std::max(16.0, std::round(0.025 * grid_width));
+  const double header_size = options.header_size_px > 0.0
+                                 ? options.header_size_px
+                                 : std::max(12.0, std::round(0.6 * title_size));
+  TextStyle title_style;
+  title_style.size_px = title_size;
+  title_style.face = FontFace::kBold;
+  title_style.color = options.text_color;
+  title_style.v_align = VAlign::kTop;
+  TextStyle line_style = title_style;
+  line_style.size_px = header_size;
+  line_style.face = FontFace::kRegular;
 
-  int headerHeight = 0;
-  int headerWidth = 0;
+  int header_height = 0;
+  int header_width = 0;
   if (!options.title.empty()) {
-    const TextExtent extent = text.measure(options.title, titleStyle);
-    headerHeight += extent.height() + toPixels(0.3 * titleSize);
-    headerWidth = std::max(headerWidth, extent.width);
+    const TextExtent extent = text.measure(options.title, title_style);
+    header_height += extent.height() + toPixels(0.3 * title_size);
+    header_width = std::max(header_width, extent.width);
   }
-  std::vector<TextExtent> lineExtents;
-  for (const std::string& line : options.headerLines) {
-    lineExtents.push_back(text.measure(line, lineStyle));
-    headerHeight += lineExtents.back().height() + toPixels(0.2 * headerSize);
-    headerWidth = std::max(headerWidth, lineExtents.back().width);
+  std::vector<TextExtent> line_extents;
+  for (const std::string& line : options.header_lines) {
+    line_extents.push_back(text.measure(line, line_style));
+    header_height += line_extents.back().height() + toPixels(0.2 * header_size);
+    header_width = std::max(header_width, line_extents.back().width);
   }
-  if (headerHeight > 0) headerHeight += toPixels(0.5 * headerSize);
+  if (header_height > 0) header_height += toPixels(0.5 * header_size);
 
-  const int width = 2 * margin + std::max(gridWidth, headerWidth);
-  const int height = 2 * margin + headerHeight + gridHeight;
+  const int width = 2 * margin + std::max(grid_width, header_width);
+  const int height = 2 * margin + header_height + grid_height;
   cv::Mat sheet(height, width, CV_8UC3, bgrScalar(options.background));
 
   double y = margin;
   if (!options.title.empty()) {
-    const cv::Rect box = text.draw(sheet, options.title, cv::Point2d(margin, y), titleStyle);
-    y += box.height + 0.3 * titleSize;
+    const cv::Rect box = text.draw(sheet, options.title, cv::Point2d(margin, y), title_style);
+    y += box.height + 0.3 * title_size;
   }
-  for (size_t i = 0; i < options.headerLines.size(); ++i) {
-    text.draw(sheet, options.headerLines[i], cv::Point2d(margin, y), lineStyle);
-    y += lineExtents[i].height() + 0.2 * headerSize;
+  for (size_t i = 0; i < options.header_lines.size(); ++i) {
+    text.draw(sheet, options.header_lines[i], cv::Point2d(margin, y), line_style);
+    y += line_extents[i].height() + 0.2 * header_size;
   }
 
-  const int gridLeft = margin + (width - 2 * margin - gridWidth) / 2;
-  const int gridTop = margin + headerHeight;
+  const int grid_left = margin + (width - 2 * margin - grid_width) / 2;
+  const int grid_top = margin + header_height;
   for (int i = 0; i < count; ++i) {
     const cv::Mat& cell = cells[static_cast<size_t>(i)];
     const int column = i % columns;
     const int row = i / columns;
-    const int x = gridLeft + column * (cellWidth + gap) + (cellWidth - cell.cols) / 2;
-    const int top = gridTop + row * (cellHeight + gap) + (cellHeight - cell.rows) / 2;
+    const int x = grid_left + column * (cell_width + gap) + (cell_width - cell.cols) / 2;
+    const int top = grid_top + row * (cell_height + gap) + (cell_height - cell.rows) / 2;
     cell.copyTo(sheet(cv::Rect(x, top, cell.cols, cell.rows)));
   }
   return sheet;
 }
 
 cv::Mat renderTable(const Table& table, TextRenderer& text, const TableOptions& options) {
-  size_t columnCount = table.header.size();
-  for (const auto& row : table.rows) columnCount = std::max(columnCount, row.size());
-  if (columnCount == 0) throw std::invalid_argument("table: no header and no rows");
-  const double size = options.textSizePx;
-  const int padding = toPixels(options.paddingPx > 0.0 ? options.paddingPx : 0.45 * size);
+  size_t column_count = table.header.size();
+  for (const auto& row : table.rows) column_count = std::max(column_count, row.size());
+  if (column_count == 0) throw std::invalid_argument("table: no header and no rows");
+  const double size = options.text_size_px;
+  const int padding = toPixels(options.padding_px > 0.0 ? options.padding_px : 0.45 * size);
 
-  TextStyle headerStyle;
-  headerStyle.sizePx = size;
-  headerStyle.face = options.headerFace;
-  headerStyle.color = options.textColor;
-  headerStyle.vAlign = VAlign::kMiddle;
-  TextStyle bodyStyle = headerStyle;
-  bodyStyle.face = options.bodyFace;
+  TextStyle header_style;
+  header_style.size_px = size;
+  header_style.face = options.header_face;
+  header_style.color = options.text_color;
+  header_style.v_align = VAlign::kMiddle;
+  TextStyle body_style = header_style;
+  body_style.face = options.body_face;
 
   auto cellText = [](const std::vector<std::string>& row, size_t column) -> std::string_view {
     return column < row.size() ? std::string_view(row[column]) : std::string_view();
   };
-  std::vector<int> columnWidth(columnCount, 0);
-  for (size_t c = 0; c < columnCount; ++c) {
-    columnWidth[c] = text.measure(cellText(table.header, c), headerStyle).width;
+  std::vector<int> column_width(column_count, 0);
+  for (size_t c = 0; c < column_count; ++c) {
+    column_width[c] = text.measure(cellText(table.header, c), header_style).width;
     for (const auto& row : table.rows) {
-      columnWidth[c] = std::max(columnWidth[c], text.measure(cellText(row, c), bodyStyle).width);
+      column_width[c] = std::max(column_width[c], text.measure(cellText(row, c), body_style).width);
     }
   }
-  const TextExtent lineExtent = text.measure("Ag", bodyStyle);
-  const int rowHeight = lineExtent.height() + 2 * padding;
-  const bool hasHeader = !table.header.empty();
-  const int rowCount = static_cast<int>(table.rows.size()) + (hasHeader ? 1 : 0);
+  const TextExtent line_extent = text.measure("Ag", body_style);
+  const int row_height = line_extent.height() + 2 * padding;
+  const bool has_header = !table.header.empty();
+  const int row_count = static_cast<int>(table.rows.size()) + (has_header ? 1 : 0);
   int width = 0;
-  for (int w : columnWidth) width += w + 2 * padding;
-  cv::Mat image(rowCount * rowHeight + 1, width, CV_8UC3, bgrScalar(options.background));
+  for (int w : column_width) width += w + 2 * padding;
+  cv::Mat image(row_count * row_height + 1, width, CV_8UC3, bgrScalar(options.background));
 
   auto drawRow = [&](const std::vector<std::string>& row, int index, const TextStyle& style) {
     int x = 0;
-    const double yMiddle = index * rowHeight + 0.5 * rowHeight;
-    for (size_t c = 0; c < columnCount; ++c) {
+    const double y_middle = index * row_height + 0.5 * row_height;
+    for (size_t c = 0; c < column_count; ++c) {
       const HAlign align = c < table.align.size() ? table.align[c] : HAlign::kLeft;
-      TextStyle cellStyle = style;
-      cellStyle.hAlign = align;
+      TextStyle cell_style = style;
+      cell_style.h_align = align;
       const double left = x + padding;
-      const double anchorX = align == HAlign::kLeft    ? left
-                             : align == HAlign::kRight ? left + columnWidth[c]
-                                                       : left + 0.5 * columnWidth[c];
-      text.draw(image, cellText(row, c), cv::Point2d(anchorX, yMiddle), cellStyle);
-      x += columnWidth[c] + 2 * padding;
+      const double anchor_x = align == HAlign::kLeft    ? left
+                              : align == HAlign::kRight ? left + column_width[c]
+                                                        : left + 0.5 * column_width[c];
+      text.draw(image, cellText(row, c), cv::Point2d(anchor_x, y_middle), cell_style);
+      x += column_width[c] + 2 * padding;
     }
   };
   int index = 0;
-  if (hasHeader) {
-    image(cv::Rect(0, 0, width, rowHeight)).setTo(bgrScalar(options.headerBackground));
-    drawRow(table.header, index++, headerStyle);
-    cv::line(image, {0, rowHeight}, {width - 1, rowHeight}, bgrScalar(options.rule), 1);
+  if (has_header) {
+    image(cv::Rect(0, 0, width, row_height)).setTo(bgrScalar(options.header_background));
+    drawRow(table.header, index++, header_style);
+    cv::line(image, {0, row_height}, {width - 1, row_height}, bgrScalar(options.rule), 1);
   }
   for (size_t r = 0; r < table.rows.size(); ++r, ++index) {
     if (r % 2 == 1) {
-      image(cv::Rect(0, index * rowHeight + (hasHeader ? 1 : 0), width,
-                     rowHeight - (hasHeader ? 1 : 0)))
+      image(cv::Rect(0, index * row_height + (has_header ? 1 : 0), width,
+                     row_height - (has_header ? 1 : 0)))
           .setTo(bgrScalar(options.stripe));
     }
-    drawRow(table.rows[r], index, bodyStyle);
+    drawRow(table.rows[r], index, body_style);
   }
   cv::line(image, {0, image.rows - 1}, {width - 1, image.rows - 1}, bgrScalar(options.rule), 1);
   return image;

@@ -14,9 +14,9 @@ namespace dk::render {
 
 /// Looks of a panel's title bar.
 struct TitleBarOptions {
-  double textSizePx = 0.0;              ///< 0 scales with the panel: 4% of its width, >= 12 px
+  double text_size_px = 0.0;            ///< 0 scales with the panel: 4% of its width, >= 12 px
   FontFace face = FontFace::kBold;      ///< typeface
-  Rgb textColor{0.1f, 0.1f, 0.1f};      ///< RGB in [0, 1]
+  Rgb text_color{0.1f, 0.1f, 0.1f};     ///< RGB in [0, 1]
   Rgb background{0.92f, 0.92f, 0.92f};  ///< bar colour, RGB in [0, 1]
   HAlign align = HAlign::kCenter;       ///< where the title sits on the bar
 };
@@ -30,13 +30,13 @@ cv::Mat addTitleBar(const cv::Mat& panel, std::string_view title, TextRenderer& 
 struct SheetOptions {
   int columns = 0;                       ///< panels per row; 0 picks ceil(sqrt(count))
   std::string title;                     ///< first header line, bold; empty for none
-  std::vector<std::string> headerLines;  ///< further header lines, regular weight
-  int gapPx = 12;                        ///< space between cells
-  int marginPx = 24;                     ///< space around everything
-  double titleSizePx = 0.0;          ///< 0 scales with the sheet: 2.5% of the grid width, >= 16 px
-  double headerSizePx = 0.0;         ///< 0 picks 60% of the title size, >= 12 px
+  std::vector<std::string> header_lines;  ///< further header lines, regular weight
+  int gap_px = 12;                        ///< space between cells
+  int margin_px = 24;                     ///< space around everything
+  double title_size_px = 0.0;        ///< 0 scales with the sheet: 2.5% of the grid width, >= 16 px
+  double header_size_px = 0.0;       ///< 0 picks 60% of the title size, >= 12 px
   Rgb background{1.0f, 1.0f, 1.0f};  ///< RGB in [0, 1]
-  Rgb textColor{0.1f, 0.1f, 0.1f};   ///< RGB in [0, 1]
+  Rgb text_color{0.1f, 0.1f, 0.1f};  ///< RGB in [0, 1]
 };
 
 /// Panels (8-bit, 1, 3 or 4 channels, any sizes) in a row-major grid of equal cells, each centred
@@ -54,13 +54,13 @@ struct Table {
 
 /// Looks of a rendered table.
 struct TableOptions {
-  double textSizePx = 16.0;  ///< body text size
-  double paddingPx = 0.0;    ///< space inside a cell around its text; 0 picks 45% of the size
-  FontFace headerFace = FontFace::kBold;      ///< header typeface
-  FontFace bodyFace = FontFace::kRegular;     ///< body typeface (kMono lines digits up)
-  Rgb textColor{0.1f, 0.1f, 0.1f};            ///< RGB in [0, 1]
+  double text_size_px = 16.0;  ///< body text size
+  double padding_px = 0.0;     ///< space inside a cell around its text; 0 picks 45% of the size
+  FontFace header_face = FontFace::kBold;     ///< header typeface
+  FontFace body_face = FontFace::kRegular;    ///< body typeface (kMono lines digits up)
+  Rgb text_color{0.1f, 0.1f, 0.1f};           ///< RGB in [0, 1]
   Rgb background{1.0f, 1.0f, 1.0f};           ///< RGB in [0, 1]
-  Rgb headerBackground{0.88f, 0.88f, 0.88f};  ///< RGB in [0, 1]
+  Rgb header_background{0.88f, 0.88f, 0.88f};  ///< RGB in [0, 1]
   Rgb stripe{0.955f, 0.955f, 0.955f};         ///< every other body row, RGB in [0, 1]
   Rgb rule{0.55f, 0.55f, 0.55f};              ///< line under the header, RGB in [0, 1]
 };

@@ -68,8 +68,8 @@ bool placeLabel(const TextExtent& extent, const cv::Point2d& anchor, double offs
 }  // namespace
 
 cv::Point2d PlotAxes::toPixel(const Eigen::Vector2d& d) const {
-  const double tx = (d.x() - xRange.min) / (xRange.max - xRange.min);
-  const double ty = (d.y() - yRange.min) / (yRange.max - yRange.min);
+  const double tx = (d.x() - x_range.min) / (x_range.max - x_range.min);
+  const double ty = (d.y() - y_range.min) / (y_range.max - y_range.min);
   return {area.x + tx * area.width, area.y + (1.0 - ty) * area.height};
 }
 
@@ -81,23 +81,23 @@ LinePlot drawLinePlot(const std::vector<PlotSeries>& series,
   LinePlot plot;
   plot.image = cv::Mat(o.size, CV_8UC3, bgrScalar(o.background));
   cv::Mat& image = plot.image;
-  const double size = o.textSizePx > 0.0 ? o.textSizePx : scaledTextSize(o.size, 0.022, 11.0);
-  const int lineWidth =
-      std::max(1, static_cast<int>(std::lround(o.lineWidthPx > 0.0 ? o.lineWidthPx : 0.14 * size)));
+  const double size = o.text_size_px > 0.0 ? o.text_size_px : scaledTextSize(o.size, 0.022, 11.0);
+  const int line_width = std::max(
+      1, static_cast<int>(std::lround(o.line_width_px > 0.0 ? o.line_width_px : 0.14 * size)));
   const cv::Scalar ink = bgrScalar(o.ink);
   const int gap = std::max(3, static_cast<int>(std::lround(0.4 * size)));
-  const int tickLength = std::max(3, static_cast<int>(std::lround(0.4 * size)));
+  const int tick_length = std::max(3, static_cast<int>(std::lround(0.4 * size)));
 
-  TextStyle labelStyle;
-  labelStyle.sizePx = size;
-  labelStyle.color = o.ink;
-  TextStyle tickStyle = labelStyle;
-  tickStyle.sizePx = 0.85 * size;
-  TextStyle titleStyle = labelStyle;
-  titleStyle.sizePx = 1.2 * size;
-  titleStyle.face = FontFace::kBold;
-  TextStyle smallStyle = labelStyle;
-  smallStyle.sizePx = 0.7 * size;
+  TextStyle label_style;
+  label_style.size_px = size;
+  label_style.color = o.ink;
+  TextStyle tick_style = label_style;
+  tick_style.size_px = 0.85 * size;
+  TextStyle title_style = label_style;
+  title_style.size_px = 1.2 * size;
+  title_style.face = FontFace::kBold;
+  TextStyle small_style = label_style;
+  small_style.size_px = 0.7 * size;
 
   // Ranges and ticks.
   std::vector<double> xs, ys;
@@ -112,97 +112,99 @@ LinePlot drawLinePlot(const std::vector<PlotSeries>& series,
       xs.push_back(h.point.x());
       ys.push_back(h.point.y());
     }
-  plot.axes.xRange = fittedRange(o.xRange, xs);
-  plot.axes.yRange = fittedRange(o.yRange, ys);
-  const std::vector<double> xTicks =
-      niceTicks(plot.axes.xRange.min, plot.axes.xRange.max, o.targetTicks);
-  const std::vector<double> yTicks =
-      niceTicks(plot.axes.yRange.min, plot.axes.yRange.max, o.targetTicks);
-  const double xStep = tickStep(xTicks, plot.axes.xRange);
-  const double yStep = tickStep(yTicks, plot.axes.yRange);
-  std::vector<std::string> xTickLabels, yTickLabels;
-  int widestY = 0;
-  for (double t : xTicks) xTickLabels.push_back(formatTick(t, xStep));
-  for (double t : yTicks) {
-    yTickLabels.push_back(formatTick(t, yStep));
-    widestY = std::max(widestY, text.measure(yTickLabels.back(), tickStyle).width);
+  plot.axes.x_range = fittedRange(o.x_range, xs);
+  plot.axes.y_range = fittedRange(o.y_range, ys);
+  const std::vector<double> x_ticks =
+      niceTicks(plot.axes.x_range.min, plot.axes.x_range.max, o.target_ticks);
+  const std::vector<double> y_ticks =
+      niceTicks(plot.axes.y_range.min, plot.axes.y_range.max, o.target_ticks);
+  const double x_step = tickStep(x_ticks, plot.axes.x_range);
+  const double y_step = tickStep(y_ticks, plot.axes.y_range);
+  std::vector<std::string> x_tick_labels, y_tick_labels;
+  int widest_y = 0;
+  for (double t : x_ticks) x_tick_labels.push_back(formatTick(t, x_step));
+  for (double t : y_ticks) {
+    y_tick_labels.push_back(formatTick(t, y_step));
+    widest_y = std::max(widest_y, text.measure(y_tick_labels.back(), tick_style).width);
   }
 
   // Margins around the plotting area.
-  const int tickTextHeight = text.measure("0", tickStyle).height();
-  const int labelHeight = text.measure("Ag", labelStyle).height();
-  const int titleHeight = o.title.empty() ? 0 : text.measure(o.title, titleStyle).height() + gap;
-  const int left = gap + (o.yLabel.empty() ? 0 : labelHeight + gap) + widestY + gap + tickLength;
+  const int tick_text_height = text.measure("0", tick_style).height();
+  const int label_height = text.measure("Ag", label_style).height();
+  const int title_height = o.title.empty() ? 0 : text.measure(o.title, title_style).height() + gap;
+  const int left =
+      gap + (o.y_label.empty() ? 0 : label_height + gap) + widest_y + gap + tick_length;
   const int bottom =
-      tickLength + gap + tickTextHeight + (o.xLabel.empty() ? 0 : gap + labelHeight) + gap;
-  const int top = gap + titleHeight + tickTextHeight / 2 + gap;
+      tick_length + gap + tick_text_height + (o.x_label.empty() ? 0 : gap + label_height) + gap;
+  const int top = gap + title_height + tick_text_height / 2 + gap;
   const int right = std::max(
-      gap, text.measure(xTickLabels.empty() ? "0" : xTickLabels.back(), tickStyle).width / 2 + gap);
+      gap,
+      text.measure(x_tick_labels.empty() ? "0" : x_tick_labels.back(), tick_style).width / 2 + gap);
   cv::Rect& area = plot.axes.area;
   area = cv::Rect(left, top, std::max(1, o.size.width - left - right),
                   std::max(1, o.size.height - top - bottom));
 
   // Grid, frame, ticks and tick labels.
-  const Rgb gridRgb = 0.88f * o.background + 0.12f * o.ink;
-  const cv::Scalar gridColor = bgrScalar(gridRgb);
-  for (size_t k = 0; k < xTicks.size(); ++k) {
-    const double x = plot.axes.toPixel({xTicks[k], plot.axes.yRange.min}).x;
+  const Rgb grid_rgb = 0.88f * o.background + 0.12f * o.ink;
+  const cv::Scalar grid_color = bgrScalar(grid_rgb);
+  for (size_t k = 0; k < x_ticks.size(); ++k) {
+    const double x = plot.axes.toPixel({x_ticks[k], plot.axes.y_range.min}).x;
     const int xi = static_cast<int>(std::lround(x - 0.5));
-    if (o.grid) cv::line(image, {xi, area.y}, {xi, area.y + area.height - 1}, gridColor, 1);
-    cv::line(image, {xi, area.y + area.height}, {xi, area.y + area.height + tickLength}, ink, 1);
-    TextStyle s = tickStyle;
-    s.hAlign = HAlign::kCenter;
-    s.vAlign = VAlign::kTop;
-    text.draw(image, xTickLabels[k], {x, double(area.y + area.height + tickLength + gap)}, s);
+    if (o.grid) cv::line(image, {xi, area.y}, {xi, area.y + area.height - 1}, grid_color, 1);
+    cv::line(image, {xi, area.y + area.height}, {xi, area.y + area.height + tick_length}, ink, 1);
+    TextStyle s = tick_style;
+    s.h_align = HAlign::kCenter;
+    s.v_align = VAlign::kTop;
+    text.draw(image, x_tick_labels[k], {x, double(area.y + area.height + tick_length + gap)}, s);
   }
-  for (size_t k = 0; k < yTicks.size(); ++k) {
-    const double y = plot.axes.toPixel({plot.axes.xRange.min, yTicks[k]}).y;
+  for (size_t k = 0; k < y_ticks.size(); ++k) {
+    const double y = plot.axes.toPixel({plot.axes.x_range.min, y_ticks[k]}).y;
     const int yi = static_cast<int>(std::lround(y - 0.5));
-    if (o.grid) cv::line(image, {area.x, yi}, {area.x + area.width - 1, yi}, gridColor, 1);
-    cv::line(image, {area.x - tickLength - 1, yi}, {area.x - 1, yi}, ink, 1);
-    TextStyle s = tickStyle;
-    s.hAlign = HAlign::kRight;
-    s.vAlign = VAlign::kMiddle;
-    text.draw(image, yTickLabels[k], {double(area.x - tickLength - gap), y}, s);
+    if (o.grid) cv::line(image, {area.x, yi}, {area.x + area.width - 1, yi}, grid_color, 1);
+    cv::line(image, {area.x - tick_length - 1, yi}, {area.x - 1, yi}, ink, 1);
+    TextStyle s = tick_style;
+    s.h_align = HAlign::kRight;
+    s.v_align = VAlign::kMiddle;
+    text.draw(image, y_tick_labels[k], {double(area.x - tick_length - gap), y}, s);
   }
   cv::rectangle(image, cv::Rect(area.x - 1, area.y - 1, area.width + 2, area.height + 2), ink, 1);
 
   // Axis labels and title.
-  if (!o.xLabel.empty()) {
-    TextStyle s = labelStyle;
-    s.hAlign = HAlign::kCenter;
-    s.vAlign = VAlign::kBottom;
-    text.draw(image, o.xLabel, {area.x + 0.5 * area.width, double(o.size.height - gap)}, s);
+  if (!o.x_label.empty()) {
+    TextStyle s = label_style;
+    s.h_align = HAlign::kCenter;
+    s.v_align = VAlign::kBottom;
+    text.draw(image, o.x_label, {area.x + 0.5 * area.width, double(o.size.height - gap)}, s);
   }
-  if (!o.yLabel.empty()) {
+  if (!o.y_label.empty()) {
     // FreeType text is horizontal: draw it on a strip and turn the strip a quarter left.
-    const TextExtent e = text.measure(o.yLabel, labelStyle);
+    const TextExtent e = text.measure(o.y_label, label_style);
     cv::Mat strip(e.height(), std::min(e.width, area.height), CV_8UC3, bgrScalar(o.background));
-    TextStyle s = labelStyle;
-    s.hAlign = HAlign::kCenter;
-    s.vAlign = VAlign::kTop;
-    text.draw(strip, o.yLabel, {0.5 * strip.cols, 0.0}, s);
+    TextStyle s = label_style;
+    s.h_align = HAlign::kCenter;
+    s.v_align = VAlign::kTop;
+    text.draw(strip, o.y_label, {0.5 * strip.cols, 0.0}, s);
     cv::Mat turned;
     cv::rotate(strip, turned, cv::ROTATE_90_COUNTERCLOCKWISE);
     const int y0 = area.y + (area.height - turned.rows) / 2;
     turned.copyTo(image(cv::Rect(gap, y0, turned.cols, turned.rows)));
   }
   if (!o.title.empty()) {
-    TextStyle s = titleStyle;
-    s.hAlign = HAlign::kCenter;
-    s.vAlign = VAlign::kTop;
+    TextStyle s = title_style;
+    s.h_align = HAlign::kCenter;
+    s.v_align = VAlign::kTop;
     text.draw(image, o.title, {area.x + 0.5 * area.width, double(gap)}, s);
   }
 
   // Series: lines, then markers on top. Earlier series are drawn wider, so that a series lying
   // exactly on another still shows as a rim around it.
-  const int markerRadius = std::max(2, static_cast<int>(std::lround(0.28 * size)));
+  const int marker_radius = std::max(2, static_cast<int>(std::lround(0.28 * size)));
   const int count = static_cast<int>(series.size());
   auto widthOf = [&](int k) {
-    return lineWidth + (count - 1 - k) * std::max(1, lineWidth / 2 + 1);
+    return line_width + (count - 1 - k) * std::max(1, line_width / 2 + 1);
   };
   auto radiusOf = [&](int k) {
-    return markerRadius + (count - 1 - k) * std::max(1, lineWidth / 2 + 1);
+    return marker_radius + (count - 1 - k) * std::max(1, line_width / 2 + 1);
   };
   for (int k = 0; k < count; ++k) {
     const PlotSeries& s = series[k];
@@ -229,11 +231,11 @@ LinePlot drawLinePlot(const std::vector<PlotSeries>& series,
         cv::circle(image, fixedPoint(plot.axes.toPixel(p)), radiusOf(k) * (1 << kShift),
                    bgrScalar(s.color), cv::FILLED, cv::LINE_AA, kShift);
   }
-  const int ringRadius = 2 * radiusOf(0) + lineWidth;
+  const int ring_radius = 2 * radiusOf(0) + line_width;
   for (const PlotHighlight& h : highlights)
     if (finite(h.point))
-      cv::circle(image, fixedPoint(plot.axes.toPixel(h.point)), ringRadius * (1 << kShift),
-                 bgrScalar(h.color), std::max(2, lineWidth + 1), cv::LINE_AA, kShift);
+      cv::circle(image, fixedPoint(plot.axes.toPixel(h.point)), ring_radius * (1 << kShift),
+                 bgrScalar(h.color), std::max(2, line_width + 1), cv::LINE_AA, kShift);
 
   // Labels keep off the markers, the rings and the legend.
   std::vector<cv::Rect> taken;
@@ -247,7 +249,7 @@ LinePlot drawLinePlot(const std::vector<PlotSeries>& series,
       for (const Eigen::Vector2d& p : series[k].points)
         if (finite(p)) takeDisc(p, radiusOf(k));
   for (const PlotHighlight& h : highlights)
-    if (finite(h.point)) takeDisc(h.point, ringRadius);
+    if (finite(h.point)) takeDisc(h.point, ring_radius);
 
   // Legend box in its corner.
   std::vector<const PlotSeries*> entries;
@@ -257,17 +259,17 @@ LinePlot drawLinePlot(const std::vector<PlotSeries>& series,
     const int sample = static_cast<int>(std::lround(2.2 * size));
     int widest = 0;
     for (const PlotSeries* s : entries)
-      widest = std::max(widest, text.measure(s->label, labelStyle).width);
-    const int rowHeight = static_cast<int>(std::lround(1.5 * size));
+      widest = std::max(widest, text.measure(s->label, label_style).width);
+    const int row_height = static_cast<int>(std::lround(1.5 * size));
     const cv::Size box(gap + sample + gap + widest + gap,
-                       gap + rowHeight * static_cast<int>(entries.size()) + gap / 2);
+                       gap + row_height * static_cast<int>(entries.size()) + gap / 2);
     const int inset = gap;
     auto boxAt = [&](LegendCorner c) {
-      const bool atRight = c == LegendCorner::kTopRight || c == LegendCorner::kBottomRight;
-      const bool atTop = c == LegendCorner::kTopLeft || c == LegendCorner::kTopRight;
-      return cv::Rect(atRight ? area.x + area.width - inset - box.width : area.x + inset,
-                      atTop ? area.y + inset : area.y + area.height - inset - box.height, box.width,
-                      box.height);
+      const bool at_right = c == LegendCorner::kTopRight || c == LegendCorner::kBottomRight;
+      const bool at_top = c == LegendCorner::kTopLeft || c == LegendCorner::kTopRight;
+      return cv::Rect(at_right ? area.x + area.width - inset - box.width : area.x + inset,
+                      at_top ? area.y + inset : area.y + area.height - inset - box.height,
+                      box.width, box.height);
     };
     LegendCorner where = o.legend;
     if (where == LegendCorner::kAuto) {
@@ -279,9 +281,9 @@ LinePlot drawLinePlot(const std::vector<PlotSeries>& series,
             for (int t = 0; t <= 16; ++t) {
               const cv::Point2d p =
                   plot.axes.toPixel(s.points[i - 1] + (s.points[i] - s.points[i - 1]) * (t / 16.0));
-              covered.emplace_back(static_cast<int>(p.x) - lineWidth,
-                                   static_cast<int>(p.y) - lineWidth, 2 * lineWidth + 1,
-                                   2 * lineWidth + 1);
+              covered.emplace_back(static_cast<int>(p.x) - line_width,
+                                   static_cast<int>(p.y) - line_width, 2 * line_width + 1,
+                                   2 * line_width + 1);
             }
       int fewest = -1;
       for (LegendCorner c : {LegendCorner::kTopRight, LegendCorner::kTopLeft,
@@ -295,21 +297,21 @@ LinePlot drawLinePlot(const std::vector<PlotSeries>& series,
         }
       }
     }
-    const cv::Rect legendRect = boxAt(where);
-    const cv::Point corner = legendRect.tl();
-    cv::rectangle(image, legendRect, bgrScalar(o.background), cv::FILLED);
-    cv::rectangle(image, legendRect, bgrScalar(gridRgb * 0.5f + o.ink * 0.5f), 1);
-    taken.push_back(legendRect);
+    const cv::Rect legend_rect = boxAt(where);
+    const cv::Point corner = legend_rect.tl();
+    cv::rectangle(image, legend_rect, bgrScalar(o.background), cv::FILLED);
+    cv::rectangle(image, legend_rect, bgrScalar(grid_rgb * 0.5f + o.ink * 0.5f), 1);
+    taken.push_back(legend_rect);
     for (size_t k = 0; k < entries.size(); ++k) {
-      const double y = corner.y + gap + (k + 0.5) * rowHeight;
+      const double y = corner.y + gap + (k + 0.5) * row_height;
       const cv::Point2d a(corner.x + gap, y), b(corner.x + gap + sample, y);
       const cv::Scalar colour = bgrScalar(entries[k]->color);
-      cv::line(image, fixedPoint(a), fixedPoint(b), colour, lineWidth, cv::LINE_AA, kShift);
+      cv::line(image, fixedPoint(a), fixedPoint(b), colour, line_width, cv::LINE_AA, kShift);
       if (entries[k]->markers)
-        cv::circle(image, fixedPoint(0.5 * (a + b)), markerRadius * (1 << kShift), colour,
+        cv::circle(image, fixedPoint(0.5 * (a + b)), marker_radius * (1 << kShift), colour,
                    cv::FILLED, cv::LINE_AA, kShift);
-      TextStyle s = labelStyle;
-      s.vAlign = VAlign::kMiddle;
+      TextStyle s = label_style;
+      s.v_align = VAlign::kMiddle;
       text.draw(image, entries[k]->label, {b.x + gap, y}, s);
     }
   }
@@ -317,12 +319,12 @@ LinePlot drawLinePlot(const std::vector<PlotSeries>& series,
   // Labels: highlights first (they matter most), then the series' point labels.
   for (const PlotHighlight& h : highlights) {
     if (h.label.empty() || !finite(h.point)) continue;
-    TextStyle s = labelStyle;
+    TextStyle s = label_style;
     s.face = FontFace::kBold;
     s.color = h.color;
-    s.vAlign = VAlign::kTop;
+    s.v_align = VAlign::kTop;
     cv::Rect r;
-    if (placeLabel(text.measure(h.label, s), plot.axes.toPixel(h.point), ringRadius + 2, area,
+    if (placeLabel(text.measure(h.label, s), plot.axes.toPixel(h.point), ring_radius + 2, area,
                    taken, &r)) {
       text.draw(image, h.label, {double(r.x), double(r.y)}, s);
       taken.push_back(r);
@@ -330,16 +332,16 @@ LinePlot drawLinePlot(const std::vector<PlotSeries>& series,
   }
   for (int k = 0; k < count; ++k) {
     const PlotSeries& s = series[k];
-    if (s.pointLabels.size() != s.points.size()) continue;
-    TextStyle style = smallStyle;
+    if (s.point_labels.size() != s.points.size()) continue;
+    TextStyle style = small_style;
     style.color = 0.75f * s.color;
-    style.vAlign = VAlign::kTop;
+    style.v_align = VAlign::kTop;
     for (size_t i = 0; i < s.points.size(); ++i) {
-      if (s.pointLabels[i].empty() || !finite(s.points[i])) continue;
+      if (s.point_labels[i].empty() || !finite(s.points[i])) continue;
       cv::Rect r;
-      if (placeLabel(text.measure(s.pointLabels[i], style), plot.axes.toPixel(s.points[i]),
+      if (placeLabel(text.measure(s.point_labels[i], style), plot.axes.toPixel(s.points[i]),
                      radiusOf(k) + 2, area, taken, &r)) {
-        text.draw(image, s.pointLabels[i], {double(r.x), double(r.y)}, style);
+        text.draw(image, s.point_labels[i], {double(r.x), double(r.y)}, style);
         taken.push_back(r);
       }
     }

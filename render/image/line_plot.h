@@ -23,7 +23,7 @@ struct PlotSeries {
   bool markers = true;                  ///< a dot at every point
   /// Optional text beside each point (same length as points, or empty). Labels that would
   /// overlap one already drawn are left out.
-  std::vector<std::string> pointLabels;
+  std::vector<std::string> point_labels;
 };
 
 /// A point drawn on top of the series: a ring and a label (e.g. the best setting).
@@ -46,14 +46,14 @@ enum class LegendCorner {
 struct LinePlotOptions {
   cv::Size size{1200, 900};      ///< image size in pixels (each side >= 200)
   std::string title;             ///< bold, centred above the axes; empty: none
-  std::string xLabel;            ///< under the x axis
-  std::string yLabel;            ///< left of the y axis, rotated
-  ScalarRange xRange{0.0, 0.0};  ///< data range of the x axis; min >= max: fitted to the data
-  ScalarRange yRange{0.0, 0.0};  ///< data range of the y axis; min >= max: fitted to the data
-  int targetTicks = 6;           ///< about this many ticks per axis, at round values
+  std::string x_label;           ///< under the x axis
+  std::string y_label;           ///< left of the y axis, rotated
+  ScalarRange x_range{0.0, 0.0};  ///< data range of the x axis; min >= max: fitted to the data
+  ScalarRange y_range{0.0, 0.0};  ///< data range of the y axis; min >= max: fitted to the data
+  int target_ticks = 6;           ///< about this many ticks per axis, at round values
   bool grid = true;              ///< light grid lines at the ticks
-  double textSizePx = 0.0;       ///< 0 scales with the image: 2.2% of its shorter side, >= 11 px
-  double lineWidthPx = 0.0;      ///< 0 scales with the text size
+  double text_size_px = 0.0;     ///< 0 scales with the image: 2.2% of its shorter side, >= 11 px
+  double line_width_px = 0.0;    ///< 0 scales with the text size
   LegendCorner legend = LegendCorner::kAuto;  ///< legend placement
   Rgb background{1.0f, 1.0f, 1.0f};           ///< RGB in [0, 1]
   Rgb ink{0.1f, 0.1f, 0.1f};                  ///< axes, ticks and text
@@ -62,8 +62,8 @@ struct LinePlotOptions {
 /// The mapping from data coordinates to pixels of a drawn plot.
 struct PlotAxes {
   cv::Rect area;       ///< the plotting area inside the axes, pixels
-  ScalarRange xRange;  ///< data range across the area's width
-  ScalarRange yRange;  ///< data range across its height (max at the top)
+  ScalarRange x_range;  ///< data range across the area's width
+  ScalarRange y_range;  ///< data range across its height (max at the top)
   /// Pixel position (x right, y down, pixel centres at +0.5) of a data point.
   cv::Point2d toPixel(const Eigen::Vector2d& data) const;
 };

@@ -35,7 +35,7 @@ struct Glyph {
 
 struct PlacedGlyph {
   const Glyph* glyph;
-  long penX;  // 26.6, from the line start
+  long pen_x;  // 26.6, from the line start
 };
 
 struct Line {
@@ -94,7 +94,7 @@ std::u32string decodeUtf8(std::string_view utf8) {
 struct TextRenderer::Impl {
   FT_Library library = nullptr;
   std::array<FT_Face, 3> faces{};
-  std::array<long, 3> faceSize{};  // 26.6 size each face is currently set to
+  std::array<long, 3> face_size{};  // 26.6 size each face is currently set to
   std::unordered_map<std::uint64_t, Glyph> cache;
 
   explicit Impl(const FontFiles& files) {
@@ -127,13 +127,13 @@ struct TextRenderer::Impl {
   FT_Face face(FontFace which, long size) {
     const auto index = static_cast<size_t>(which);
     FT_Face f = faces[index];
-    if (faceSize[index] != size) {
+    if (face_size[index] != size) {
       // 72 dpi makes one point one pixel, so the char size is the em size in pixels.
       if (FT_Set_Char_Size(f, 0, size, 72, 72) != 0) {
         throw std::runtime_error("FreeType cannot set a font size of " +
                                  std::to_string(size / 64.0) + " px");
       }
-      faceSize[index] = size;
+      face_size[index] = size;
     }
     return f;
   }
@@ -202,7 +202,7 @@ struct TextRenderer::Impl {
     extent.width = ceilPixels(widest);
     extent.ascent = ceilPixels(f->size->metrics.ascender);
     extent.descent = ceilPixels(-f->size->metrics.descender);
-    extent.lineAdvance = static_cast<int>(std::lround(style.lineSpacing * size / 64.0));
+    extent.line_advance = static_cast<int>(std::lround(style.line_spacing * size / 64.0));
     extent.lines = static_cast<int>(lines.size());
     return extent;
   }
@@ -216,10 +216,10 @@ TextRenderer::~TextRenderer() = default;
 namespace {
 
 long checkedSize(const TextStyle& style) {
-  if (!(style.sizePx > 0.0) || style.sizePx > 4096.0) {
+  if (!(style.size_px > 0.0) || style.size_px > 4096.0) {
     throw std::invalid_argument("text: size must be in (0, 4096] pixels");
   }
-  return toFixed(style.sizePx);
+  return toFixed(style.size_px);
 }
 
 }  // namespace
@@ -236,21 +236,21 @@ cv::Rect TextRenderer::draw(cv::Mat& image, std::string_view utf8, const cv::Poi
   const std::vector<Line> lines = impl_->layout(utf8, style, size);
   const TextExtent extent = impl_->extentOf(lines, style, size);
 
-  double firstBaseline = anchor.y;
-  switch (style.vAlign) {
+  double first_baseline = anchor.y;
+  switch (style.v_align) {
     case VAlign::kTop:
-      firstBaseline += extent.ascent;
+      first_baseline += extent.ascent;
       break;
     case VAlign::kMiddle:
-      firstBaseline += extent.ascent - 0.5 * extent.height();
+      first_baseline += extent.ascent - 0.5 * extent.height();
       break;
     case VAlign::kBaseline:
       break;
     case VAlign::kBottom:
-      firstBaseline -= extent.height() - extent.ascent;
+      first_baseline -= extent.height() - extent.ascent;
       break;
   }
-  const int baseline0 = static_cast<int>(std::lround(firstBaseline));
+  const int baseline0 = static_cast<int>(std::lround(first_baseline));
   // Colour in the image's BGR order, 0..255, for integer blending below.
   int bgr[3];
   for (int k = 0; k < 3; ++k) {
@@ -260,16 +260,16 @@ cv::Rect TextRenderer::draw(cv::Mat& image, std::string_view utf8, const cv::Poi
   int left = std::numeric_limits<int>::max();
   for (size_t l = 0; l < lines.size(); ++l) {
     const Line& line = lines[l];
-    double lineX = anchor.x;
-    if (style.hAlign == HAlign::kCenter) lineX -= 0.5 * line.width / 64.0;
-    if (style.hAlign == HAlign::kRight) lineX -= line.width / 64.0;
-    const long originX = toFixed(lineX);
-    left = std::min(left, floorPixels(originX));
-    const int baseline = baseline0 + static_cast<int>(l) * extent.lineAdvance;
+    double line_x = anchor.x;
+    if (style.h_align == HAlign::kCenter) line_x -= 0.5 * line.width / 64.0;
+    if (style.h_align == HAlign::kRight) line_x -= line.width / 64.0;
+    const long origin_x = toFixed(line_x);
+    left = std::min(left, floorPixels(origin_x));
+    const int baseline = baseline0 + static_cast<int>(l) * extent.line_advance;
     for (const PlacedGlyph& placed : line.glyphs) {
       const Glyph& g = *placed.glyph;
       if (g.coverage.empty()) continue;
-      const int x0 = roundPixels(originX + placed.penX) + g.left;
+      const int x0 = roundPixels(origin_x + placed.pen_x) + g.left;
       const int y0 = baseline - g.top;
       for (int r = std::max(0, -y0); r < g.coverage.rows && y0 + r < image.rows; ++r) {
         const unsigned char* coverage = g.coverage.ptr<unsigned char>(r);

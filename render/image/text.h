@@ -29,12 +29,12 @@ enum class VAlign {
 
 /// How a string is drawn.
 struct TextStyle {
-  double sizePx = 16.0;                     ///< em size in pixels
+  double size_px = 16.0;                    ///< em size in pixels
   FontFace face = FontFace::kRegular;       ///< typeface
   Eigen::Vector3f color{0.0f, 0.0f, 0.0f};  ///< RGB in [0, 1]
-  HAlign hAlign = HAlign::kLeft;            ///< horizontal placement of the anchor
-  VAlign vAlign = VAlign::kBaseline;        ///< vertical placement of the anchor
-  double lineSpacing = 1.2;                 ///< baseline-to-baseline distance, in ems
+  HAlign h_align = HAlign::kLeft;           ///< horizontal placement of the anchor
+  VAlign v_align = VAlign::kBaseline;       ///< vertical placement of the anchor
+  double line_spacing = 1.2;                ///< baseline-to-baseline distance, in ems
 };
 
 /// The size of laid-out text, pixels. Lines are split at '\n'.
@@ -42,10 +42,10 @@ struct TextExtent {
   int width = 0;        ///< advance width of the widest line
   int ascent = 0;       ///< first baseline to the top of the face's ascender (> 0)
   int descent = 0;      ///< last baseline to the bottom of the face's descender (> 0)
-  int lineAdvance = 0;  ///< baseline-to-baseline distance
+  int line_advance = 0;  ///< baseline-to-baseline distance
   int lines = 0;        ///< number of lines
   /// Total height from the first ascender to the last descender.
-  int height() const { return ascent + (lines > 1 ? (lines - 1) * lineAdvance : 0) + descent; }
+  int height() const { return ascent + (lines > 1 ? (lines - 1) * line_advance : 0) + descent; }
 };
 
 /// Where the three font files live.

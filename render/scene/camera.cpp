@@ -51,14 +51,14 @@ std::vector<std::string_view> Camera::viewNames() {
 }
 
 Camera& Camera::setWorldAxes(const Eigen::Vector3d& up, const Eigen::Vector3d& front) {
-  const Eigen::Vector3d unitUp = up.normalized();
-  const Eigen::Vector3d orthogonalFront = front - front.dot(unitUp) * unitUp;
-  if (!(up.norm() > 0.0) || !(orthogonalFront.norm() > 1e-9 * front.norm()) ||
-      !unitUp.allFinite()) {
+  const Eigen::Vector3d unit_up = up.normalized();
+  const Eigen::Vector3d orthogonal_front = front - front.dot(unit_up) * unit_up;
+  if (!(up.norm() > 0.0) || !(orthogonal_front.norm() > 1e-9 * front.norm()) ||
+      !unit_up.allFinite()) {
     throw std::invalid_argument("camera: world up and front must be non-zero and not parallel");
   }
-  worldUp_ = unitUp;
-  worldFront_ = orthogonalFront.normalized();
+  worldUp_ = unit_up;
+  worldFront_ = orthogonal_front.normalized();
   return *this;
 }
 
@@ -68,46 +68,46 @@ Camera& Camera::setView(std::string_view name) {
   const Eigen::Vector3d& front = worldFront_;
   // Seen from the front, the world's right is (view direction) x up = (-front) x up.
   const Eigen::Vector3d right = (-front).cross(up);
-  Eigen::Vector3d toEye;
-  Eigen::Vector3d imageUp = up;
+  Eigen::Vector3d to_eye;
+  Eigen::Vector3d image_up = up;
   if (name == "front") {
-    toEye = front;
+    to_eye = front;
   } else if (name == "back") {
-    toEye = -front;
+    to_eye = -front;
   } else if (name == "right") {
-    toEye = right;
+    to_eye = right;
   } else if (name == "left") {
-    toEye = -right;
+    to_eye = -right;
   } else if (name == "top") {
-    toEye = up;
-    imageUp = -front;
+    to_eye = up;
+    image_up = -front;
   } else if (name == "bottom") {
-    toEye = -up;
-    imageUp = front;
+    to_eye = -up;
+    image_up = front;
   } else if (name == "iso") {
-    toEye = (front + right + up).normalized();
+    to_eye = (front + right + up).normalized();
   } else {
     throw std::invalid_argument("camera: unknown view '" + std::string(name) +
                                 "' (front, back, left, right, top, bottom, iso)");
   }
-  return lookAlong(-toEye, imageUp);
+  return lookAlong(-to_eye, image_up);
 }
 
-Camera& Camera::orbit(double azimuthDegrees, double elevationDegrees) {
-  Eigen::Vector3d toEye = -direction_;
-  toEye = rotate(toEye, worldUp_, radians(azimuthDegrees));
-  Eigen::Vector3d imageUp = rotate(up_, worldUp_, radians(azimuthDegrees));
+Camera& Camera::orbit(double azimuth_degrees, double elevation_degrees) {
+  Eigen::Vector3d to_eye = -direction_;
+  to_eye = rotate(to_eye, worldUp_, radians(azimuth_degrees));
+  Eigen::Vector3d image_up = rotate(up_, worldUp_, radians(azimuth_degrees));
 
-  const double elevation = std::asin(std::clamp(toEye.dot(worldUp_), -1.0, 1.0));
+  const double elevation = std::asin(std::clamp(to_eye.dot(worldUp_), -1.0, 1.0));
   // The heading on the horizon; straight above or below it is undefined, so take it from the
   // image's up, which points away from the viewer's side there.
-  Eigen::Vector3d heading = toEye - toEye.dot(worldUp_) * worldUp_;
-  if (heading.norm() < 1e-9) heading = -toEye.dot(worldUp_) * imageUp;
+  Eigen::Vector3d heading = to_eye - to_eye.dot(worldUp_) * worldUp_;
+  if (heading.norm() < 1e-9) heading = -to_eye.dot(worldUp_) * image_up;
   heading.normalize();
-  const double target = std::clamp(elevation + radians(elevationDegrees),
+  const double target = std::clamp(elevation + radians(elevation_degrees),
                                    -radians(kMaxElevationDegrees), radians(kMaxElevationDegrees));
-  toEye = std::cos(target) * heading + std::sin(target) * worldUp_;
-  return lookAlong(-toEye, worldUp_);
+  to_eye = std::cos(target) * heading + std::sin(target) * worldUp_;
+  return lookAlong(-to_eye, worldUp_);
 }
 
 Camera& Camera::lookAlong(const Eigen::Vector3d& direction, const Eigen::Vector3d& up) {
@@ -115,12 +115,12 @@ Camera& Camera::lookAlong(const Eigen::Vector3d& direction, const Eigen::Vector3
     throw std::invalid_argument("camera: view direction must be finite and non-zero");
   }
   const Eigen::Vector3d d = direction.normalized();
-  const Eigen::Vector3d orthogonalUp = up - up.dot(d) * d;
-  if (!(orthogonalUp.norm() > 1e-9 * std::max(1.0, up.norm()))) {
+  const Eigen::Vector3d orthogonal_up = up - up.dot(d) * d;
+  if (!(orthogonal_up.norm() > 1e-9 * std::max(1.0, up.norm()))) {
     throw std::invalid_argument("camera: up must be non-zero and not parallel to the direction");
   }
   direction_ = d;
-  up_ = orthogonalUp.normalized();
+  up_ = orthogonal_up.normalized();
   return *this;
 }
 
@@ -135,10 +135,10 @@ Camera& Camera::setMargin(double margin) {
 double Camera::distance(int width, int height) const {
   checkSize(width, height);
   // The sphere fits where its tangent cone's half angle equals the narrower half field of view.
-  const double halfY = 0.5 * radians(kFovYDegrees);
+  const double half_y = 0.5 * radians(kFovYDegrees);
   const double aspect = static_cast<double>(width) / height;
-  const double halfX = std::atan(std::tan(halfY) * aspect);
-  return radius_ * margin_ / std::sin(std::min(halfX, halfY));
+  const double half_x = std::atan(std::tan(half_y) * aspect);
+  return radius_ * margin_ / std::sin(std::min(half_x, half_y));
 }
 
 Eigen::Vector3d Camera::eye(int width, int height) const {

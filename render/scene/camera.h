@@ -47,7 +47,7 @@ class Camera {
   /// Moves the eye around the centre: azimuth about the world up axis (positive turns from the
   /// front view towards the right view), then elevation towards up; elevation stays within
   /// +-89.9 degrees of the horizon.
-  Camera& orbit(double azimuthDegrees, double elevationDegrees);
+  Camera& orbit(double azimuth_degrees, double elevation_degrees);
   /// Looks along `direction` (from the eye towards the centre) with `up` towards the top of the
   /// image; throws std::invalid_argument if either is zero or they are parallel.
   Camera& lookAlong(const Eigen::Vector3d& direction, const Eigen::Vector3d& up);

@@ -186,10 +186,10 @@ double labFInverse(double t) {
 
 Vec3 srgbToLab(const Vec3& srgb) {
   const Vec3 linear(toLinear(srgb[0]), toLinear(srgb[1]), toLinear(srgb[2]));
-  Eigen::Matrix3d toXyz;
-  toXyz << 0.4124564, 0.3575761, 0.1804375, 0.2126729, 0.7151522, 0.0721750, 0.0193339, 0.1191920,
+  Eigen::Matrix3d to_xyz;
+  to_xyz << 0.4124564, 0.3575761, 0.1804375, 0.2126729, 0.7151522, 0.0721750, 0.0193339, 0.1191920,
       0.9503041;
-  const Vec3 xyz = (toXyz * linear).cwiseQuotient(kWhiteXyz);
+  const Vec3 xyz = (to_xyz * linear).cwiseQuotient(kWhiteXyz);
   const double fx = labF(xyz[0]);
   const double fy = labF(xyz[1]);
   const double fz = labF(xyz[2]);
@@ -201,10 +201,10 @@ Vec3 labToSrgb(const Vec3& lab) {
   const Vec3 xyz =
       Vec3(labFInverse(fy + lab[1] / 500.0), labFInverse(fy), labFInverse(fy - lab[2] / 200.0))
           .cwiseProduct(kWhiteXyz);
-  Eigen::Matrix3d toLinearRgb;
-  toLinearRgb << 3.2404542, -1.5371385, -0.4985314, -0.9692660, 1.8760108, 0.0415560, 0.0556434,
+  Eigen::Matrix3d to_linear_rgb;
+  to_linear_rgb << 3.2404542, -1.5371385, -0.4985314, -0.9692660, 1.8760108, 0.0415560, 0.0556434,
       -0.2040259, 1.0572252;
-  const Vec3 linear = toLinearRgb * xyz;
+  const Vec3 linear = to_linear_rgb * xyz;
   Vec3 out;
   for (int k = 0; k < 3; ++k) out[k] = std::clamp(toSrgb(std::max(0.0, linear[k])), 0.0, 1.0);
   return out;
@@ -223,10 +223,10 @@ Vec3 mshToLab(const Vec3& msh) {
 
 // Moreland's hue spin: going from a saturated colour to an unsaturated one of larger magnitude,
 // turn the hue so that the path stays perceptually straight.
-double adjustHue(const Vec3& saturated, double unsaturatedM) {
-  if (saturated[0] >= unsaturatedM) return saturated[2];
+double adjustHue(const Vec3& saturated, double unsaturated_m) {
+  if (saturated[0] >= unsaturated_m) return saturated[2];
   const double spin = saturated[1] *
-                      std::sqrt(unsaturatedM * unsaturatedM - saturated[0] * saturated[0]) /
+                      std::sqrt(unsaturated_m * unsaturated_m - saturated[0] * saturated[0]) /
                       (saturated[0] * std::sin(saturated[1]));
   return saturated[2] > -kPi / 3.0 ? saturated[2] + spin : saturated[2] - spin;
 }

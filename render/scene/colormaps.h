@@ -38,7 +38,7 @@ Rgb diverging(double s);
 /// midpoint at white). NaN gives noneColor(); values outside the range clamp.
 Rgb mapScalar(Colormap map, double value, const ScalarRange& range);
 
-/// mapScalar for every entry: one colour row per value, for Mesh::vertexColors/faceColors.
+/// mapScalar for every entry: one colour row per value, for Mesh::vertex_colors/face_colors.
 Colors mapScalars(Colormap map, const Eigen::VectorXd& values, const ScalarRange& range);
 
 /// categoricalColor for every id: one colour row per id.

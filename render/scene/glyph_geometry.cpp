@@ -19,11 +19,11 @@ Mesh meshFrom(const std::vector<Eigen::Vector3d>& positions,
               const std::vector<Eigen::Vector3i>& triangles) {
   Mesh mesh;
   mesh.vertices.resize(static_cast<Eigen::Index>(positions.size()), 3);
-  mesh.vertexNormals.resize(static_cast<Eigen::Index>(normals.size()), 3);
+  mesh.vertex_normals.resize(static_cast<Eigen::Index>(normals.size()), 3);
   mesh.triangles.resize(static_cast<Eigen::Index>(triangles.size()), 3);
   for (size_t i = 0; i < positions.size(); ++i) {
     mesh.vertices.row(static_cast<Eigen::Index>(i)) = positions[i].transpose();
-    mesh.vertexNormals.row(static_cast<Eigen::Index>(i)) = normals[i].transpose();
+    mesh.vertex_normals.row(static_cast<Eigen::Index>(i)) = normals[i].transpose();
   }
   for (size_t i = 0; i < triangles.size(); ++i) {
     mesh.triangles.row(static_cast<Eigen::Index>(i)) = triangles[i].transpose();
@@ -193,29 +193,29 @@ std::array<OrientedBox, 3> gripperBoxes(const ParallelGripper& gripper) {
   }
   approach.normalize();
   const Eigen::Vector3d lateral = closing.cross(approach);
-  if (!(gripper.fingerWidth > 0.0) || !(gripper.fingerDepth > 0.0) ||
-      gripper.fingerThickness < 0.0) {
+  if (!(gripper.finger_width > 0.0) || !(gripper.finger_depth > 0.0) ||
+      gripper.finger_thickness < 0.0) {
     throw std::invalid_argument("gripper: finger width and depth must be > 0");
   }
   const double thickness =
-      gripper.fingerThickness > 0.0 ? gripper.fingerThickness : 0.3 * gripper.fingerWidth;
-  const double depth = gripper.fingerDepth;
+      gripper.finger_thickness > 0.0 ? gripper.finger_thickness : 0.3 * gripper.finger_width;
+  const double depth = gripper.finger_depth;
   // The hand moves along +approach, so fingertips lie ahead of the contacts and the palm
   // behind them.
-  const double tipAhead = gripper.tipOvershoot * depth;
+  const double tip_ahead = gripper.tip_overshoot * depth;
 
   Eigen::Matrix3d axes;
   axes.col(0) = closing;
   axes.col(1) = approach;
   axes.col(2) = lateral;
   std::array<OrientedBox, 3> boxes;
-  const Eigen::Vector3d fingerHalf(0.5 * thickness, 0.5 * depth, 0.5 * gripper.fingerWidth);
-  const Eigen::Vector3d alongApproach = (tipAhead - 0.5 * depth) * approach;
-  boxes[0] = {gripper.p - 0.5 * thickness * closing + alongApproach, axes, fingerHalf};
-  boxes[1] = {gripper.q + 0.5 * thickness * closing + alongApproach, axes, fingerHalf};
+  const Eigen::Vector3d fingerHalf(0.5 * thickness, 0.5 * depth, 0.5 * gripper.finger_width);
+  const Eigen::Vector3d along_approach = (tip_ahead - 0.5 * depth) * approach;
+  boxes[0] = {gripper.p - 0.5 * thickness * closing + along_approach, axes, fingerHalf};
+  boxes[1] = {gripper.q + 0.5 * thickness * closing + along_approach, axes, fingerHalf};
   boxes[2] = {
-      0.5 * (gripper.p + gripper.q) + (tipAhead - depth - 0.5 * thickness) * approach, axes,
-      Eigen::Vector3d(0.5 * opening + thickness, 0.5 * thickness, 0.5 * gripper.fingerWidth)};
+      0.5 * (gripper.p + gripper.q) + (tip_ahead - depth - 0.5 * thickness) * approach, axes,
+      Eigen::Vector3d(0.5 * opening + thickness, 0.5 * thickness, 0.5 * gripper.finger_width)};
   return boxes;
 }
 

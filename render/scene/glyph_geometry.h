@@ -27,7 +27,7 @@ Mesh unitCubeMesh();
 struct OrientedBox {
   Eigen::Vector3d center = Eigen::Vector3d::Zero();       ///< world frame
   Eigen::Matrix3d axes = Eigen::Matrix3d::Identity();     ///< unit edge directions, as columns
-  Eigen::Vector3d halfExtents = Eigen::Vector3d::Zero();  ///< half edge lengths along `axes`
+  Eigen::Vector3d half_extents = Eigen::Vector3d::Zero();  ///< half edge lengths along `axes`
 };
 
 /// The three boxes of a parallel-gripper glyph: finger outside p, finger outside q, palm.

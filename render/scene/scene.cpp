@@ -62,7 +62,7 @@ BoundingSphere boundingSphere(const Scene& scene) {
   }
   for (const Sphere& sphere : scene.spheres) bounds.add(sphere.center, std::abs(sphere.radius));
   for (const Segment& segment : scene.segments) {
-    const double slack = segment.widthUnit == WidthUnit::kWorld ? 0.5 * segment.width : 0.0;
+    const double slack = segment.width_unit == WidthUnit::kWorld ? 0.5 * segment.width : 0.0;
     bounds.add(segment.a, slack);
     bounds.add(segment.b, slack);
   }
@@ -77,7 +77,7 @@ BoundingSphere boundingSphere(const Scene& scene) {
         for (int corner = 0; corner < 8; ++corner) {
           Eigen::Vector3d signs((corner & 1) ? 1 : -1, (corner & 2) ? 1 : -1,
                                 (corner & 4) ? 1 : -1);
-          bounds.add(box.center + box.axes * signs.cwiseProduct(box.halfExtents));
+          bounds.add(box.center + box.axes * signs.cwiseProduct(box.half_extents));
         }
       }
     } catch (const std::invalid_argument&) {

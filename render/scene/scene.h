@@ -31,14 +31,14 @@ enum class Shading {
 struct Mesh {
   Points vertices;       ///< V x 3 positions, world frame
   Triangles triangles;   ///< F x 3 indices into `vertices`
-  Points vertexNormals;  ///< V x 3 normals for smooth shading, or empty to compute them
-  Colors vertexColors;   ///< V x 3 colours interpolated across faces, or empty
-  Colors faceColors;     ///< F x 3 colours, one per face, or empty (not with vertexColors)
+  Points vertex_normals;  ///< V x 3 normals for smooth shading, or empty to compute them
+  Colors vertex_colors;   ///< V x 3 colours interpolated across faces, or empty
+  Colors face_colors;     ///< F x 3 colours, one per face, or empty (not with vertex_colors)
   Rgb color{0.75f, 0.75f, 0.75f};      ///< colour of the whole mesh when no per-element colours
   Shading shading = Shading::kSmooth;  ///< smooth or flat normals
   float opacity = 1.0f;         ///< 1 opaque; below 1 blended over what is behind, drawn last
-  float wireframeWidth = 0.0f;  ///< edge lines in pixels drawn over the faces; 0 for none
-  Rgb wireframeColor{0.15f, 0.15f, 0.15f};  ///< colour of those edge lines
+  float wireframe_width = 0.0f;  ///< edge lines in pixels drawn over the faces; 0 for none
+  Rgb wireframe_color{0.15f, 0.15f, 0.15f};  ///< colour of those edge lines
 };
 
 /// A sphere glyph.
@@ -58,8 +58,8 @@ enum class WidthUnit {
 struct Segment {
   Eigen::Vector3d a = Eigen::Vector3d::Zero();  ///< one end, world frame
   Eigen::Vector3d b = Eigen::Vector3d::Zero();  ///< other end, world frame
-  double width = 2.0;                           ///< diameter, in `widthUnit`
-  WidthUnit widthUnit = WidthUnit::kPixels;     ///< world units or pixels
+  double width = 2.0;                           ///< diameter, in `width_unit`
+  WidthUnit width_unit = WidthUnit::kPixels;    ///< world units or pixels
   Rgb color{0.1f, 0.1f, 0.1f};                  ///< colour
 };
 
@@ -69,9 +69,9 @@ struct Arrow {
   Eigen::Vector3d direction = Eigen::Vector3d::UnitZ();  ///< need not be unit; zero draws nothing
   double length = 1.0;                                   ///< tail to tip, world units
   Rgb color{0.2f, 0.4f, 0.8f};                           ///< colour
-  double shaftRadius = 0.0;  ///< world units; 0 picks 2.5% of the length
-  double headLength = 0.0;   ///< world units; 0 picks 25% of the length
-  double headRadius = 0.0;   ///< world units; 0 picks 2.4 times the shaft radius
+  double shaft_radius = 0.0;  ///< world units; 0 picks 2.5% of the length
+  double head_length = 0.0;   ///< world units; 0 picks 25% of the length
+  double head_radius = 0.0;   ///< world units; 0 picks 2.4 times the shaft radius
 };
 
 /// A two-finger parallel-jaw hand: a finger box outside each of the two contact points, and a
@@ -81,10 +81,10 @@ struct ParallelGripper {
   Eigen::Vector3d q = Eigen::Vector3d::UnitX();         ///< second contact, world frame
   Eigen::Vector3d approach = Eigen::Vector3d::UnitZ();  ///< direction the hand moves in; only
                                                         ///< its part orthogonal to q - p counts
-  double fingerWidth = 0.02;      ///< finger extent orthogonal to q - p and to the approach, world
-  double fingerDepth = 0.04;      ///< finger extent along the approach, world units
-  double fingerThickness = 0.0;   ///< finger extent along q - p; 0 picks 30% of fingerWidth
-  double tipOvershoot = 0.25;     ///< fraction of fingerDepth the tips reach past the contacts
+  double finger_width = 0.02;     ///< finger extent orthogonal to q - p and to the approach, world
+  double finger_depth = 0.04;     ///< finger extent along the approach, world units
+  double finger_thickness = 0.0;  ///< finger extent along q - p; 0 picks 30% of finger_width
+  double tip_overshoot = 0.25;    ///< fraction of finger_depth the tips reach past the contacts
   Rgb color{0.35f, 0.35f, 0.4f};  ///< colour of fingers and palm
 };
 

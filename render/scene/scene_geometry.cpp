@@ -44,14 +44,14 @@ GlyphInstance makeInstance(const Eigen::Matrix3d& linear, const Eigen::Vector3d&
                            const Rgb& color) {
   GlyphInstance instance;
   for (int r = 0; r < 3; ++r) {
-    for (int c = 0; c < 3; ++c) instance.modelRows[4 * r + c] = static_cast<float>(linear(r, c));
-    instance.modelRows[4 * r + 3] = static_cast<float>(offset[r]);
+    for (int c = 0; c < 3; ++c) instance.model_rows[4 * r + c] = static_cast<float>(linear(r, c));
+    instance.model_rows[4 * r + 3] = static_cast<float>(offset[r]);
   }
   // The shader normalises, so any positive multiple of the inverse transpose would do.
-  const Eigen::Matrix3d normalMatrix = linear.inverse().transpose();
+  const Eigen::Matrix3d normal_matrix = linear.inverse().transpose();
   for (int c = 0; c < 3; ++c) {
     for (int r = 0; r < 3; ++r)
-      instance.normalColumns[3 * c + r] = static_cast<float>(normalMatrix(r, c));
+      instance.normal_columns[3 * c + r] = static_cast<float>(normal_matrix(r, c));
   }
   setColor(instance.color, color);
   return instance;
@@ -68,30 +68,30 @@ GlyphInstance alongAxis(const Eigen::Vector3d& base, const Eigen::Vector3d& axis
   return makeInstance(linear, base, color);
 }
 
-void appendMesh(const Mesh& mesh, size_t meshIndex, SceneGeometry& out) {
-  const std::string name = "mesh " + std::to_string(meshIndex);
-  const Eigen::Index vertexCount = mesh.vertices.rows();
-  const Eigen::Index faceCount = mesh.triangles.rows();
-  if (faceCount == 0) return;
+void appendMesh(const Mesh& mesh, size_t mesh_index, SceneGeometry& out) {
+  const std::string name = "mesh " + std::to_string(mesh_index);
+  const Eigen::Index vertex_count = mesh.vertices.rows();
+  const Eigen::Index face_count = mesh.triangles.rows();
+  if (face_count == 0) return;
   if (!mesh.vertices.allFinite()) throw std::invalid_argument(name + ": non-finite vertex");
-  if (mesh.triangles.minCoeff() < 0 || mesh.triangles.maxCoeff() >= vertexCount) {
+  if (mesh.triangles.minCoeff() < 0 || mesh.triangles.maxCoeff() >= vertex_count) {
     throw std::invalid_argument(name + ": a triangle refers to a vertex outside [0, " +
-                                std::to_string(vertexCount) + ")");
+                                std::to_string(vertex_count) + ")");
   }
-  const bool perFace = mesh.faceColors.rows() > 0;
-  const bool perVertex = mesh.vertexColors.rows() > 0;
-  if (perFace && perVertex) {
-    throw std::invalid_argument(name + ": give vertexColors or faceColors, not both");
+  const bool per_face = mesh.face_colors.rows() > 0;
+  const bool per_vertex = mesh.vertex_colors.rows() > 0;
+  if (per_face && per_vertex) {
+    throw std::invalid_argument(name + ": give vertex_colors or face_colors, not both");
   }
-  if (perFace && mesh.faceColors.rows() != faceCount) {
-    throw std::invalid_argument(name + ": faceColors needs one row per triangle");
+  if (per_face && mesh.face_colors.rows() != face_count) {
+    throw std::invalid_argument(name + ": face_colors needs one row per triangle");
   }
-  if (perVertex && mesh.vertexColors.rows() != vertexCount) {
-    throw std::invalid_argument(name + ": vertexColors needs one row per vertex");
+  if (per_vertex && mesh.vertex_colors.rows() != vertex_count) {
+    throw std::invalid_argument(name + ": vertex_colors needs one row per vertex");
   }
-  const bool givenNormals = mesh.vertexNormals.rows() > 0;
-  if (givenNormals && mesh.vertexNormals.rows() != vertexCount) {
-    throw std::invalid_argument(name + ": vertexNormals needs one row per vertex");
+  const bool given_normals = mesh.vertex_normals.rows() > 0;
+  if (given_normals && mesh.vertex_normals.rows() != vertex_count) {
+    throw std::invalid_argument(name + ": vertex_normals needs one row per vertex");
   }
   if (!(mesh.opacity >= 0.0f && mesh.opacity <= 1.0f)) {
     throw std::invalid_argument(name + ": opacity must be in [0, 1]");
@@ -99,63 +99,63 @@ void appendMesh(const Mesh& mesh, size_t meshIndex, SceneGeometry& out) {
 
   // Face normals, unnormalised: their length is twice the area, which is the weight smooth
   // normals want.
-  Points faceNormals(faceCount, 3);
-  for (Eigen::Index f = 0; f < faceCount; ++f) {
+  Points face_normals(face_count, 3);
+  for (Eigen::Index f = 0; f < face_count; ++f) {
     const Eigen::Vector3d a = mesh.vertices.row(mesh.triangles(f, 0));
     const Eigen::Vector3d b = mesh.vertices.row(mesh.triangles(f, 1));
     const Eigen::Vector3d c = mesh.vertices.row(mesh.triangles(f, 2));
-    faceNormals.row(f) = (b - a).cross(c - a).transpose();
+    face_normals.row(f) = (b - a).cross(c - a).transpose();
   }
   Points normals;
   if (mesh.shading == Shading::kSmooth) {
-    if (givenNormals) {
-      normals = mesh.vertexNormals;
+    if (given_normals) {
+      normals = mesh.vertex_normals;
     } else {
-      normals = Points::Zero(vertexCount, 3);
-      for (Eigen::Index f = 0; f < faceCount; ++f) {
-        for (int k = 0; k < 3; ++k) normals.row(mesh.triangles(f, k)) += faceNormals.row(f);
+      normals = Points::Zero(vertex_count, 3);
+      for (Eigen::Index f = 0; f < face_count; ++f) {
+        for (int k = 0; k < 3; ++k) normals.row(mesh.triangles(f, k)) += face_normals.row(f);
       }
     }
     normals.rowwise().normalize();
   } else {
-    faceNormals.rowwise().normalize();
+    face_normals.rowwise().normalize();
   }
 
   MeshDraw draw;
-  draw.first = static_cast<int>(out.meshVertices.size());
-  draw.count = static_cast<int>(3 * faceCount);
+  draw.first = static_cast<int>(out.mesh_vertices.size());
+  draw.count = static_cast<int>(3 * face_count);
   draw.opacity = mesh.opacity;
-  draw.wireframeWidth = std::max(0.0f, mesh.wireframeWidth);
-  draw.wireframeColor = mesh.wireframeColor;
+  draw.wireframe_width = std::max(0.0f, mesh.wireframe_width);
+  draw.wireframe_color = mesh.wireframe_color;
   draw.center =
       0.5 * (mesh.vertices.colwise().minCoeff() + mesh.vertices.colwise().maxCoeff()).transpose();
-  out.meshVertices.resize(out.meshVertices.size() + static_cast<size_t>(draw.count));
-  SoupVertex* soup = out.meshVertices.data() + draw.first;
+  out.mesh_vertices.resize(out.mesh_vertices.size() + static_cast<size_t>(draw.count));
+  SoupVertex* soup = out.mesh_vertices.data() + draw.first;
   std::uint8_t uniform[4];
   setColor(uniform, mesh.color);
-  for (Eigen::Index f = 0; f < faceCount; ++f) {
-    std::uint8_t faceColor[4];
-    if (perFace) setColor(faceColor, mesh.faceColors.row(f).transpose());
+  for (Eigen::Index f = 0; f < face_count; ++f) {
+    std::uint8_t face_color[4];
+    if (per_face) setColor(face_color, mesh.face_colors.row(f).transpose());
     for (int k = 0; k < 3; ++k) {
       const int v = mesh.triangles(f, k);
       SoupVertex& corner = *soup++;
-      const auto normal = mesh.shading == Shading::kSmooth ? normals.row(v) : faceNormals.row(f);
+      const auto normal = mesh.shading == Shading::kSmooth ? normals.row(v) : face_normals.row(f);
       for (int i = 0; i < 3; ++i) {
         corner.position[i] = static_cast<float>(mesh.vertices(v, i));
         // Zero-area faces leave NaN after normalising; zero lets the shader fall back safely.
         const double n = normal[i];
         corner.normal[i] = std::isfinite(n) ? static_cast<float>(n) : 0.0f;
       }
-      if (perFace) {
-        std::copy(faceColor, faceColor + 4, corner.color);
-      } else if (perVertex) {
-        setColor(corner.color, mesh.vertexColors.row(v).transpose());
+      if (per_face) {
+        std::copy(face_color, face_color + 4, corner.color);
+      } else if (per_vertex) {
+        setColor(corner.color, mesh.vertex_colors.row(v).transpose());
       } else {
         std::copy(uniform, uniform + 4, corner.color);
       }
     }
   }
-  out.meshDraws.push_back(draw);
+  out.mesh_draws.push_back(draw);
 }
 
 }  // namespace
@@ -181,15 +181,15 @@ SceneGeometry buildSceneGeometry(const Scene& scene) {
     checkFinite(segment.b, name);
     if (!(segment.width >= 0.0)) throw std::invalid_argument(name + ": width must be >= 0");
     if (segment.width == 0.0) continue;
-    if (segment.widthUnit == WidthUnit::kPixels) {
+    if (segment.width_unit == WidthUnit::kPixels) {
       ScreenInstance instance;
       for (int k = 0; k < 3; ++k) {
         instance.start[k] = static_cast<float>(segment.a[k]);
         instance.end[k] = static_cast<float>(segment.b[k]);
       }
-      instance.halfWidthPixels = static_cast<float>(0.5 * segment.width);
+      instance.half_width_pixels = static_cast<float>(0.5 * segment.width);
       setColor(instance.color, segment.color);
-      out.screenSegments.push_back(instance);
+      out.screen_segments.push_back(instance);
     } else {
       const Eigen::Vector3d span = segment.b - segment.a;
       const double length = span.norm();
@@ -204,24 +204,25 @@ SceneGeometry buildSceneGeometry(const Scene& scene) {
     const std::string name = "arrow " + std::to_string(i);
     checkFinite(arrow.origin, name);
     checkFinite(arrow.direction, name);
-    if (!(arrow.length >= 0.0) || arrow.shaftRadius < 0.0 || arrow.headLength < 0.0 ||
-        arrow.headRadius < 0.0) {
+    if (!(arrow.length >= 0.0) || arrow.shaft_radius < 0.0 || arrow.head_length < 0.0 ||
+        arrow.head_radius < 0.0) {
       throw std::invalid_argument(name + ": sizes must be >= 0");
     }
     const double norm = arrow.direction.norm();
     if (norm == 0.0 || arrow.length == 0.0) continue;
     const Eigen::Vector3d axis = arrow.direction / norm;
-    const double shaftRadius = arrow.shaftRadius > 0.0 ? arrow.shaftRadius : 0.025 * arrow.length;
-    const double headLength =
-        std::min(arrow.length, arrow.headLength > 0.0 ? arrow.headLength : 0.25 * arrow.length);
-    const double headRadius = arrow.headRadius > 0.0 ? arrow.headRadius : 2.4 * shaftRadius;
-    const double shaftLength = arrow.length - headLength;
-    if (shaftLength > 0.0) {
+    const double shaft_radius =
+        arrow.shaft_radius > 0.0 ? arrow.shaft_radius : 0.025 * arrow.length;
+    const double head_length =
+        std::min(arrow.length, arrow.head_length > 0.0 ? arrow.head_length : 0.25 * arrow.length);
+    const double head_radius = arrow.head_radius > 0.0 ? arrow.head_radius : 2.4 * shaft_radius;
+    const double shaft_length = arrow.length - head_length;
+    if (shaft_length > 0.0) {
       out.glyphs[kGlyphCylinder].push_back(
-          alongAxis(arrow.origin, axis, shaftLength, shaftRadius, arrow.color));
+          alongAxis(arrow.origin, axis, shaft_length, shaft_radius, arrow.color));
     }
     out.glyphs[kGlyphCone].push_back(
-        alongAxis(arrow.origin + shaftLength * axis, axis, headLength, headRadius, arrow.color));
+        alongAxis(arrow.origin + shaft_length * axis, axis, head_length, head_radius, arrow.color));
   }
 
   for (size_t i = 0; i < scene.grippers.size(); ++i) {
@@ -238,7 +239,7 @@ SceneGeometry buildSceneGeometry(const Scene& scene) {
     }
     for (const OrientedBox& box : boxes) {
       // The unit cube has edge 1, so each axis scales by the full edge length.
-      const Eigen::Matrix3d linear = box.axes * (2.0 * box.halfExtents).asDiagonal();
+      const Eigen::Matrix3d linear = box.axes * (2.0 * box.half_extents).asDiagonal();
       out.glyphs[kGlyphBox].push_back(makeInstance(linear, box.center, gripper.color));
     }
   }
@@ -254,9 +255,9 @@ SceneGeometry buildSceneGeometry(const Scene& scene) {
       instance.start[k] = static_cast<float>(point.position[k]);
       instance.end[k] = instance.start[k];
     }
-    instance.halfWidthPixels = static_cast<float>(0.5 * point.size);
+    instance.half_width_pixels = static_cast<float>(0.5 * point.size);
     setColor(instance.color, point.color);
-    out.screenPoints.push_back(instance);
+    out.screen_points.push_back(instance);
   }
   return out;
 }

@@ -22,15 +22,15 @@ struct MeshDraw {
   int first = 0;                                     ///< index of the first soup vertex
   int count = 0;                                     ///< number of soup vertices (3 per triangle)
   float opacity = 1.0f;                              ///< Mesh::opacity
-  float wireframeWidth = 0.0f;                       ///< Mesh::wireframeWidth, pixels
-  Rgb wireframeColor = Rgb::Zero();                  ///< Mesh::wireframeColor
+  float wireframe_width = 0.0f;                      ///< Mesh::wireframe_width, pixels
+  Rgb wireframe_color = Rgb::Zero();                 ///< Mesh::wireframe_color
   Eigen::Vector3d center = Eigen::Vector3d::Zero();  ///< bounding-box centre, for sorting
 };
 
 /// One instance of a unit glyph mesh: an affine map and a colour.
 struct GlyphInstance {
-  float modelRows[12];     ///< rows of the 3x4 map unit -> world
-  float normalColumns[9];  ///< columns of the inverse transpose of its linear part
+  float model_rows[12];     ///< rows of the 3x4 map unit -> world
+  float normal_columns[9];  ///< columns of the inverse transpose of its linear part
   std::uint8_t color[4];   ///< RGBA
 };
 
@@ -38,7 +38,7 @@ struct GlyphInstance {
 struct ScreenInstance {
   float start[3];         ///< world frame
   float end[3];           ///< world frame; equal to start for a point
-  float halfWidthPixels;  ///< half the width or diameter, pixels
+  float half_width_pixels;  ///< half the width or diameter, pixels
   std::uint8_t color[4];  ///< RGBA
 };
 
@@ -47,11 +47,11 @@ enum GlyphKind : int { kGlyphSphere, kGlyphCylinder, kGlyphCone, kGlyphBox, kGly
 
 /// All of a scene, flattened.
 struct SceneGeometry {
-  std::vector<SoupVertex> meshVertices;  ///< every mesh's soup, one after the other
-  std::vector<MeshDraw> meshDraws;       ///< one per non-empty mesh, in scene order
+  std::vector<SoupVertex> mesh_vertices;  ///< every mesh's soup, one after the other
+  std::vector<MeshDraw> mesh_draws;       ///< one per non-empty mesh, in scene order
   std::array<std::vector<GlyphInstance>, kGlyphKindCount> glyphs;  ///< by unit mesh
-  std::vector<ScreenInstance> screenSegments;                      ///< pixel-width segments
-  std::vector<ScreenInstance> screenPoints;                        ///< points
+  std::vector<ScreenInstance> screen_segments;                     ///< pixel-width segments
+  std::vector<ScreenInstance> screen_points;                       ///< points
 };
 
 /// Flattens `scene`; throws std::invalid_argument naming the element for malformed input

@@ -240,12 +240,12 @@ TEST(SheetPanels, SphereConeCurvatureIsUniform) {
         const Eigen::RowVector3f mean = colors.colwise().mean();
         return std::sqrt((colors.rowwise() - mean).rowwise().squaredNorm().mean());
       };
-      const render::Colors& colors = panel.views.front().scene.meshes.front().vertexColors;
+      const render::Colors& colors = panel.views.front().scene.meshes.front().vertex_colors;
       ASSERT_GT(colors.rows(), 0);
       const float cube = rms(coneCurvaturePanel(cubeAnalysis(), cubeDisplay(), 2)
                                  .views.front()
                                  .scene.meshes.front()
-                                 .vertexColors);
+                                 .vertex_colors);
       RecordProperty("vertex_colour_rms_cc10", std::to_string(rms(colors)));
       EXPECT_LT(rms(colors), 0.06f);
       EXPECT_GT(cube, 0.15f);

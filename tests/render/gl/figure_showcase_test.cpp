@@ -22,17 +22,17 @@ TEST(FigureShowcase, ViewsWithScalarsGlyphsLabelsBarAndTable) {
   Scene scene;
   Mesh body = unitSphereMesh(4);
   body.vertices.col(0) *= 1.4;  // an ellipsoid, so views differ
-  body.vertexNormals.resize(0, 3);
+  body.vertex_normals.resize(0, 3);
   const Eigen::VectorXd field = body.vertices.col(2) + 0.3 * body.vertices.col(0);
   const ScalarRange range = symmetricRangeOf(field);
-  body.vertexColors = mapScalars(Colormap::kDiverging, field, range);
+  body.vertex_colors = mapScalars(Colormap::kDiverging, field, range);
   scene.meshes.push_back(body);
   ParallelGripper gripper;
   gripper.p = Eigen::Vector3d(-1.4, 0, 0);
   gripper.q = Eigen::Vector3d(1.4, 0, 0);
   gripper.approach = -Eigen::Vector3d::UnitZ();
-  gripper.fingerWidth = 0.25;
-  gripper.fingerDepth = 1.6;
+  gripper.finger_width = 0.25;
+  gripper.finger_depth = 1.6;
   scene.grippers.push_back(gripper);
   scene.points.push_back({gripper.p, 10.0, Rgb(0, 0, 0)});
   scene.points.push_back({gripper.q, 10.0, Rgb(0, 0, 0)});
@@ -47,7 +47,7 @@ TEST(FigureShowcase, ViewsWithScalarsGlyphsLabelsBarAndTable) {
     const Camera camera = Camera::framing(scene).setView(view);
     cv::Mat image = renderer.render(scene, camera, size, size);
     TextStyle label;
-    label.sizePx = 18;
+    label.size_px = 18;
     label.face = FontFace::kBold;
     for (const auto& [point, name] : {std::pair{gripper.p, "p"}, std::pair{gripper.q, "q"}}) {
       const ScreenPoint s = camera.project(point, size, size);
@@ -63,7 +63,7 @@ TEST(FigureShowcase, ViewsWithScalarsGlyphsLabelsBarAndTable) {
   SheetOptions sheet;
   sheet.columns = 2;
   sheet.title = "Showcase sheet";
-  sheet.headerLines = {
+  sheet.header_lines = {
       "scalar: z + 0.3 x on an ellipsoid, symmetric range ±" + formatTick(range.max, 0.01),
       "glyphs: parallel gripper, contact points, arrow"};
   const cv::Mat figure = composeSheet(panels, text, sheet);
@@ -73,10 +73,10 @@ TEST(FigureShowcase, ViewsWithScalarsGlyphsLabelsBarAndTable) {
   table.header = {"#", "view", "τ", "score"};
   table.rows = {{"1", "front", "0.12", "0.93"}, {"2", "iso", "0.40", "0.71"}};
   table.align = {HAlign::kRight, HAlign::kLeft, HAlign::kRight, HAlign::kRight};
-  const cv::Mat tableImage = renderTable(table, text);
-  testing::saveForInspection("showcase_table", tableImage);
+  const cv::Mat table_image = renderTable(table, text);
+  testing::saveForInspection("showcase_table", table_image);
 
-  EXPECT_EQ(figure.cols, 2 * sheet.marginPx + 2 * size + sheet.gapPx);
+  EXPECT_EQ(figure.cols, 2 * sheet.margin_px + 2 * size + sheet.gap_px);
   // Both ends of the diverging map appear on the body: blue and red pixels.
   int blue = 0;
   int red = 0;
@@ -89,7 +89,7 @@ TEST(FigureShowcase, ViewsWithScalarsGlyphsLabelsBarAndTable) {
   }
   EXPECT_GT(blue, 2000);
   EXPECT_GT(red, 2000);
-  EXPECT_GT(tableImage.cols, 100);
+  EXPECT_GT(table_image.cols, 100);
 }
 
 }  // namespace

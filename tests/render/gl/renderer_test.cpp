@@ -90,15 +90,15 @@ TEST_P(RendererTest, CubeSeenFromIsoShowsThreeOfItsSixFaceColours) {
     n.cwiseAbs().maxCoeff(&axis);
     return static_cast<int>(2 * axis + (n[axis] > 0 ? 1 : 0));  // -x +x -y +y -z +z
   };
-  cube.faceColors.resize(cube.triangles.rows(), 3);
+  cube.face_colors.resize(cube.triangles.rows(), 3);
   for (Eigen::Index f = 0; f < cube.triangles.rows(); ++f) {
     const Eigen::Vector3d a = cube.vertices.row(cube.triangles(f, 0));
     const Eigen::Vector3d b = cube.vertices.row(cube.triangles(f, 1));
     const Eigen::Vector3d c = cube.vertices.row(cube.triangles(f, 2));
-    cube.faceColors.row(f) =
+    cube.face_colors.row(f) =
         colors[static_cast<size_t>(faceIndex((b - a).cross(c - a)))].transpose();
   }
-  cube.vertexNormals.resize(0, 3);
+  cube.vertex_normals.resize(0, 3);
   cube.shading = Shading::kFlat;
   Scene scene;
   scene.meshes.push_back(cube);
@@ -119,13 +119,13 @@ TEST_P(RendererTest, CubeSeenFromIsoShowsThreeOfItsSixFaceColours) {
       if (rgb.sum() < 30) continue;
       const Eigen::Vector3d chroma = rgb / rgb.sum();
       int best = 0;
-      double bestDistance = 1e9;
+      double best_distance = 1e9;
       for (int k = 0; k < 6; ++k) {
         const Eigen::Vector3d target =
             colors[static_cast<size_t>(k)].cast<double>() / colors[static_cast<size_t>(k)].sum();
         const double distance = (chroma - target).norm();
-        if (distance < bestDistance) {
-          bestDistance = distance;
+        if (distance < best_distance) {
+          best_distance = distance;
           best = k;
         }
       }
@@ -141,7 +141,7 @@ TEST_P(RendererTest, CubeSeenFromIsoShowsThreeOfItsSixFaceColours) {
 
 TEST_P(RendererTest, SameInputGivesTheSameBytes) {
   Scene scene = unitSphereScene();
-  scene.meshes[0].wireframeWidth = 1.5f;
+  scene.meshes[0].wireframe_width = 1.5f;
   scene.spheres.push_back({Eigen::Vector3d(1.2, 0, 0.5), 0.2, Rgb(0.9f, 0.2f, 0.1f)});
   scene.segments.push_back({Eigen::Vector3d(-1, -1, -1), Eigen::Vector3d(1, 1, 1), 3.0,
                             WidthUnit::kPixels, Rgb(0, 0, 0)});
@@ -164,7 +164,7 @@ TEST_P(RendererTest, ReusedFiftyTimesAtAlternatingSizesKeepsWorking) {
   Renderer renderer(context());
   const Scene scene = unitSphereScene(Rgb(0.3f, 0.5f, 0.9f));
   const std::array<cv::Size, 2> sizes = {cv::Size(320, 240), cv::Size(200, 300)};
-  size_t residentAtTen = 0;
+  size_t resident_at_ten = 0;
   for (int i = 0; i < 50; ++i) {
     const cv::Size size = sizes[static_cast<size_t>(i % 2)];
     const Camera camera = Camera().orbit(7.0 * i, 0.0);
@@ -177,14 +177,14 @@ TEST_P(RendererTest, ReusedFiftyTimesAtAlternatingSizesKeepsWorking) {
     const double radius = projectedSphereRadius(camera, 1.0, size.width, size.height);
     const double expected = kPi * radius * radius / size.area();
     ASSERT_NEAR(maskFraction(mask), expected, 0.03 * expected) << "render " << i;
-    if (i == 10) residentAtTen = residentBytes();
+    if (i == 10) resident_at_ten = residentBytes();
   }
   // Forty more renders of the same two sizes must not keep allocating. (AddressSanitizer holds
   // freed memory in quarantine, so there the resident size says nothing; LeakSanitizer checks.)
 #ifndef __SANITIZE_ADDRESS__
-  EXPECT_LT(residentBytes(), residentAtTen + 32u * 1024u * 1024u);
+  EXPECT_LT(residentBytes(), resident_at_ten + 32u * 1024u * 1024u);
 #else
-  (void)residentAtTen;
+  (void)resident_at_ten;
 #endif
 }
 
@@ -227,9 +227,9 @@ TEST_P(RendererTest, EveryPrimitiveShowsItsColour) {
   ground.vertices.col(2) *= 0.05;
   ground.vertices.col(2).array() -= 0.6;
   ground.vertices.leftCols(2) *= 2.0;
-  ground.vertexNormals.resize(0, 3);
+  ground.vertex_normals.resize(0, 3);
   ground.shading = Shading::kFlat;
-  ground.wireframeWidth = 1.0f;
+  ground.wireframe_width = 1.0f;
   scene.meshes.push_back(ground);
   scene.spheres.push_back({Eigen::Vector3d(-0.6, 0.0, 0.0), 0.25, Rgb(1, 0, 0)});
   Arrow arrow;
@@ -237,7 +237,7 @@ TEST_P(RendererTest, EveryPrimitiveShowsItsColour) {
   arrow.direction = Eigen::Vector3d::UnitZ();
   arrow.length = 0.9;
   arrow.color = Rgb(0, 0, 1);
-  arrow.shaftRadius = 0.04;
+  arrow.shaft_radius = 0.04;
   scene.arrows.push_back(arrow);
   scene.segments.push_back({Eigen::Vector3d(-0.9, -0.5, 0.6), Eigen::Vector3d(0.9, -0.5, 0.6), 0.08,
                             WidthUnit::kWorld, Rgb(0, 1, 0)});
@@ -248,8 +248,8 @@ TEST_P(RendererTest, EveryPrimitiveShowsItsColour) {
   gripper.p = Eigen::Vector3d(0.65, 0.3, 0.3);
   gripper.q = Eigen::Vector3d(0.95, 0.3, 0.3);
   gripper.approach = -Eigen::Vector3d::UnitZ();
-  gripper.fingerWidth = 0.08;
-  gripper.fingerDepth = 0.2;
+  gripper.finger_width = 0.08;
+  gripper.finger_depth = 0.2;
   gripper.color = Rgb(1, 0.6f, 0);
   scene.grippers.push_back(gripper);
   Renderer renderer(context());
@@ -280,11 +280,11 @@ TEST_P(RendererTest, EveryPrimitiveShowsItsColour) {
 
   // The point is a disc of 14 px diameter at its projected position.
   const ScreenPoint point = camera.project(scene.points[0].position, 480, 360);
-  const cv::Vec3b& atPoint =
+  const cv::Vec3b& at_point =
       image.at<cv::Vec3b>(static_cast<int>(point.pixel.y()), static_cast<int>(point.pixel.x()));
-  EXPECT_LT(atPoint[2], 60);
-  EXPECT_GT(atPoint[1], 150);
-  EXPECT_GT(atPoint[0], 150);
+  EXPECT_LT(at_point[2], 60);
+  EXPECT_GT(at_point[1], 150);
+  EXPECT_GT(at_point[0], 150);
 }
 
 TEST_P(RendererTest, TransparentOverlayShowsWhatIsBehind) {
@@ -313,7 +313,7 @@ TEST_P(RendererTest, RejectsMalformedScenesAndSizes) {
   scene.meshes[0].triangles(0, 0) = 100000;
   EXPECT_THROW(renderer.render(scene, Camera(), 10, 10), std::invalid_argument);
   scene = unitSphereScene();
-  scene.meshes[0].faceColors = Colors::Ones(3, 3);
+  scene.meshes[0].face_colors = Colors::Ones(3, 3);
   EXPECT_THROW(renderer.render(scene, Camera(), 10, 10), std::invalid_argument);
   scene = unitSphereScene();
   scene.spheres.push_back({Eigen::Vector3d(NAN, 0, 0), 1.0, Rgb::Ones()});
@@ -360,11 +360,11 @@ INSTANTIATE_TEST_SUITE_P(Backends, RendererTest, ::testing::ValuesIn(testing::bu
 TEST(RendererBackends, EglRendersTheSameSphereAsOsMesa) {
   if (!isBackendBuilt(Backend::kOsMesa)) GTEST_SKIP() << "built without OSMesa";
   Scene scene = unitSphereScene(Rgb(0.7f, 0.5f, 0.3f));
-  scene.meshes[0].wireframeWidth = 1.0f;
+  scene.meshes[0].wireframe_width = 1.0f;
   const Camera camera = Camera().orbit(30, 15);
-  Renderer osMesa(sharedContext(Backend::kOsMesa));
+  Renderer os_mesa(sharedContext(Backend::kOsMesa));
   Renderer egl(sharedContext(Backend::kEgl));
-  const cv::Mat a = osMesa.render(scene, camera, 256, 256);
+  const cv::Mat a = os_mesa.render(scene, camera, 256, 256);
   const cv::Mat b = egl.render(scene, camera, 256, 256);
   cv::Mat difference;
   cv::absdiff(a, b, difference);

@@ -31,8 +31,8 @@ TEST(ShaderSources, EveryFileIsEmbedded) {
 TEST(ShaderSources, EveryFileBelongsToAProgram) {
   std::set<std::string_view> used;
   for (const ProgramSources& program : programSources()) {
-    used.insert(program.vertexShader);
-    used.insert(program.fragmentShader);
+    used.insert(program.vertex_shader);
+    used.insert(program.fragment_shader);
   }
   for (std::string_view name : shaderNames()) EXPECT_TRUE(used.count(name)) << name;
 }

@@ -37,28 +37,28 @@ TEST(FigureLayout, SheetPlacesPanelsInAGridUnderTheHeader) {
   SheetOptions options;
   options.columns = 3;
   options.title = "Sheet title";
-  options.headerLines = {"first header line: σ = 1.5 mm", "second header line"};
+  options.header_lines = {"first header line: σ = 1.5 mm", "second header line"};
   const cv::Mat sheet = composeSheet(panels, text, options);
   testing::saveForInspection("sheet_grid", sheet);
 
-  const int gridWidth = 3 * 160 + 2 * options.gapPx;
-  EXPECT_EQ(sheet.cols, 2 * options.marginPx + gridWidth);
-  const int gridHeight = 2 * 120 + options.gapPx;
-  const int header = sheet.rows - 2 * options.marginPx - gridHeight;
+  const int grid_width = 3 * 160 + 2 * options.gap_px;
+  EXPECT_EQ(sheet.cols, 2 * options.margin_px + grid_width);
+  const int grid_height = 2 * 120 + options.gap_px;
+  const int header = sheet.rows - 2 * options.margin_px - grid_height;
   EXPECT_GT(header, 40);
-  const int top = options.marginPx + header;
+  const int top = options.margin_px + header;
   // Panel 1 (second in the first row) and panel 3 (first in the second row), at cell centres.
   const cv::Vec3b second =
-      sheet.at<cv::Vec3b>(top + 60, options.marginPx + 160 + options.gapPx + 80);
+      sheet.at<cv::Vec3b>(top + 60, options.margin_px + 160 + options.gap_px + 80);
   EXPECT_EQ(second, cv::Vec3b(0, 255, 0));
   const cv::Vec3b fourth =
-      sheet.at<cv::Vec3b>(top + 120 + options.gapPx + 60, options.marginPx + 80);
+      sheet.at<cv::Vec3b>(top + 120 + options.gap_px + 60, options.margin_px + 80);
   EXPECT_EQ(fourth, cv::Vec3b(0, 255, 255));
   // The small panel is centred: its cell's corner stays background.
-  const int cellX = options.marginPx + 160 + options.gapPx;
-  const int cellY = top + 120 + options.gapPx;
-  EXPECT_EQ(sheet.at<cv::Vec3b>(cellY + 2, cellX + 2), cv::Vec3b(255, 255, 255));
-  EXPECT_EQ(sheet.at<cv::Vec3b>(cellY + 60, cellX + 80), cv::Vec3b(255, 0, 255));
+  const int cell_x = options.margin_px + 160 + options.gap_px;
+  const int cell_y = top + 120 + options.gap_px;
+  EXPECT_EQ(sheet.at<cv::Vec3b>(cell_y + 2, cell_x + 2), cv::Vec3b(255, 255, 255));
+  EXPECT_EQ(sheet.at<cv::Vec3b>(cell_y + 60, cell_x + 80), cv::Vec3b(255, 0, 255));
   // The header has ink.
   EXPECT_GT(cv::countNonZero(testing::foregroundMask(sheet(cv::Rect(0, 0, sheet.cols, top)))), 500);
   EXPECT_THROW(composeSheet({}, text), std::invalid_argument);
@@ -74,19 +74,19 @@ TEST(FigureLayout, TableFitsItsTextAndStripesRows) {
                 {"4", "short row"}};
   table.align = {HAlign::kRight, HAlign::kLeft, HAlign::kRight};
   TableOptions options;
-  options.bodyFace = FontFace::kMono;
+  options.body_face = FontFace::kMono;
   const cv::Mat image = renderTable(table, text, options);
   testing::saveForInspection("table", image);
   TextStyle mono;
-  mono.sizePx = options.textSizePx;
+  mono.size_px = options.text_size_px;
   mono.face = FontFace::kMono;
   EXPECT_GT(image.cols, text.measure("second, with a longer name", mono).width);
   EXPECT_LT(image.cols, 3 * text.measure("second, with a longer name", mono).width);
-  EXPECT_GT(image.rows, 5 * options.textSizePx);
+  EXPECT_GT(image.rows, 5 * options.text_size_px);
   // Every row has ink.
-  const int rowHeight = image.rows / 5;
+  const int row_height = image.rows / 5;
   for (int r = 0; r < 5; ++r) {
-    const cv::Mat row = image(cv::Rect(0, r * rowHeight + 2, image.cols, rowHeight - 4));
+    const cv::Mat row = image(cv::Rect(0, r * row_height + 2, image.cols, row_height - 4));
     EXPECT_GT(cv::countNonZero(testing::foregroundMask(row, {240, 240, 240}, 60)), 20) << r;
   }
   EXPECT_THROW(renderTable(Table{}, text), std::invalid_argument);

@@ -49,10 +49,10 @@ TEST(LinePlot, SeriesLandWhereTheAxesSay) {
   LinePlotOptions o;
   o.size = {800, 600};
   o.title = "Precision\u2013recall";
-  o.xLabel = "recall";
-  o.yLabel = "precision";
-  o.xRange = {-0.05, 1.05};
-  o.yRange = {-0.05, 1.05};
+  o.x_label = "recall";
+  o.y_label = "precision";
+  o.x_range = {-0.05, 1.05};
+  o.y_range = {-0.05, 1.05};
   o.legend = LegendCorner::kTopLeft;  // no data up there
   const LinePlot plot = drawLinePlot({rising, falling}, {}, o, text);
   testing::saveForInspection("line_plot", plot.image);
@@ -94,8 +94,8 @@ TEST(LinePlot, HighlightsRingTheirPointAndNonFinitePointsBreakTheLine) {
   LinePlotOptions o;
   o.size = {600, 400};
   o.grid = false;
-  o.xRange = {0.0, 1.0};
-  o.yRange = {0.0, 1.0};
+  o.x_range = {0.0, 1.0};
+  o.y_range = {0.0, 1.0};
   const LinePlot plot = drawLinePlot({gapped}, {{{0.2, 0.8}, "best", black}}, o, text);
   testing::saveForInspection("line_plot_gap", plot.image);
   EXPECT_GT(pixelsOfColour(plot.image, around(plot.axes.toPixel({0.2, 0.5}), 2), green), 3);
@@ -111,10 +111,10 @@ TEST(LinePlot, FitsTheRangeToTheDataWhenNoneIsGiven) {
   TextRenderer text;
   const PlotSeries s = makeSeries("s", {{10.0, -3.0}, {20.0, 7.0}}, {0.5f, 0.5f, 0.5f});
   const LinePlot plot = drawLinePlot({s}, {}, {}, text);
-  EXPECT_LT(plot.axes.xRange.min, 10.0);
-  EXPECT_GT(plot.axes.xRange.max, 20.0);
-  EXPECT_LT(plot.axes.yRange.min, -3.0);
-  EXPECT_GT(plot.axes.yRange.max, 7.0);
+  EXPECT_LT(plot.axes.x_range.min, 10.0);
+  EXPECT_GT(plot.axes.x_range.max, 20.0);
+  EXPECT_LT(plot.axes.y_range.min, -3.0);
+  EXPECT_GT(plot.axes.y_range.max, 7.0);
   LinePlotOptions tiny;
   tiny.size = {100, 100};
   EXPECT_THROW(drawLinePlot({s}, {}, tiny, text), std::invalid_argument);

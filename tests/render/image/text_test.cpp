@@ -24,7 +24,7 @@ cv::Mat drawOne(TextRenderer& text, const std::string& s, const TextStyle& style
 TEST(Text, GreekAndSymbolsProduceRealGlyphsWithInk) {
   TextRenderer text;
   TextStyle style;
-  style.sizePx = 32;
+  style.size_px = 32;
   // Each one alone, so a missing glyph cannot hide behind its neighbours' ink.
   for (const char* s : {"τ", "σ", "α", "λ", "χ", "ρ", "°", "±"}) {
     const std::u32string codepoints = decodeUtf8(s);
@@ -44,7 +44,7 @@ TEST(Text, SampleSheetForInspection) {
   TextRenderer text;
   cv::Mat image(220, 640, CV_8UC3, cv::Scalar(255, 255, 255));
   TextStyle style;
-  style.sizePx = 28;
+  style.size_px = 28;
   text.draw(image, "Regular: τ σ α λ χ ρ 45° ±0.5", {12, 40}, style);
   style.face = FontFace::kBold;
   style.color = {0.7f, 0.1f, 0.1f};
@@ -53,7 +53,7 @@ TEST(Text, SampleSheetForInspection) {
   style.color = {0.1f, 0.2f, 0.7f};
   text.draw(image, "Mono: 0123456789 −1.5e-3", {12, 140}, style);
   style.face = FontFace::kRegular;
-  style.sizePx = 14;
+  style.size_px = 14;
   style.color = {0, 0, 0};
   text.draw(image, "small 14 px: the quick brown fox jumps over the lazy dog, λ=2", {12, 190},
             style);
@@ -64,35 +64,35 @@ TEST(Text, SampleSheetForInspection) {
 TEST(Text, MeasureGrowsWithTextAndSize) {
   TextRenderer text;
   TextStyle style;
-  style.sizePx = 20;
+  style.size_px = 20;
   const TextExtent one = text.measure("x", style);
   const TextExtent three = text.measure("xxx", style);
   EXPECT_NEAR(three.width, 3 * one.width, 2);
   EXPECT_GT(one.ascent, 10);
   EXPECT_GT(one.descent, 2);
   EXPECT_EQ(one.lines, 1);
-  style.sizePx = 40;
+  style.size_px = 40;
   EXPECT_NEAR(text.measure("xxx", style).width, 2 * three.width, 3);
-  const TextExtent twoLines = text.measure("ab\nlonger line", style);
-  EXPECT_EQ(twoLines.lines, 2);
-  EXPECT_EQ(twoLines.width, text.measure("longer line", style).width);
-  EXPECT_EQ(twoLines.height(), twoLines.ascent + twoLines.lineAdvance + twoLines.descent);
+  const TextExtent two_lines = text.measure("ab\nlonger line", style);
+  EXPECT_EQ(two_lines.lines, 2);
+  EXPECT_EQ(two_lines.width, text.measure("longer line", style).width);
+  EXPECT_EQ(two_lines.height(), two_lines.ascent + two_lines.line_advance + two_lines.descent);
 }
 
 TEST(Text, AlignmentPlacesInkAroundTheAnchor) {
   TextRenderer text;
   TextStyle style;
-  style.sizePx = 24;
-  style.vAlign = VAlign::kMiddle;
+  style.size_px = 24;
+  style.v_align = VAlign::kMiddle;
   for (HAlign align : {HAlign::kLeft, HAlign::kCenter, HAlign::kRight}) {
-    style.hAlign = align;
+    style.h_align = align;
     cv::Mat image(60, 300, CV_8UC3, cv::Scalar(255, 255, 255));
     const cv::Rect box = text.draw(image, "Centred", {150, 30}, style);
     const cv::Point2d centroid = testing::maskCentroid(testing::foregroundMask(image));
-    const double expectedX = align == HAlign::kLeft    ? 150 + 0.5 * box.width
-                             : align == HAlign::kRight ? 150 - 0.5 * box.width
-                                                       : 150;
-    EXPECT_NEAR(centroid.x, expectedX, 6) << static_cast<int>(align);
+    const double expected_x = align == HAlign::kLeft    ? 150 + 0.5 * box.width
+                              : align == HAlign::kRight ? 150 - 0.5 * box.width
+                                                        : 150;
+    EXPECT_NEAR(centroid.x, expected_x, 6) << static_cast<int>(align);
     EXPECT_NEAR(centroid.y, 30, 5) << static_cast<int>(align);
   }
 }
@@ -100,23 +100,23 @@ TEST(Text, AlignmentPlacesInkAroundTheAnchor) {
 TEST(Text, UsesTheColourAndClipsAtBorders) {
   TextRenderer text;
   TextStyle style;
-  style.sizePx = 40;
+  style.size_px = 40;
   style.color = {1.0f, 0.0f, 0.0f};
   cv::Mat image(30, 30, CV_8UC3, cv::Scalar(255, 255, 255));
   text.draw(image, "WWWW", {-20, 35}, style);  // mostly outside
-  double maxRed = 0;
-  bool sawRed = false;
+  double max_red = 0;
+  bool saw_red = false;
   for (int y = 0; y < image.rows; ++y) {
     for (int x = 0; x < image.cols; ++x) {
       const cv::Vec3b p = image.at<cv::Vec3b>(y, x);
-      if (p[0] < 50 && p[1] < 50) sawRed = p[2] > 200 || sawRed;
-      maxRed = std::max<double>(maxRed, p[2]);
+      if (p[0] < 50 && p[1] < 50) saw_red = p[2] > 200 || saw_red;
+      max_red = std::max<double>(max_red, p[2]);
     }
   }
-  EXPECT_TRUE(sawRed);
+  EXPECT_TRUE(saw_red);
   cv::Mat gray(4, 4, CV_8UC1);
   EXPECT_THROW(text.draw(gray, "x", {0, 0}, style), std::invalid_argument);
-  style.sizePx = 0;
+  style.size_px = 0;
   EXPECT_THROW(text.measure("x", style), std::invalid_argument);
 }
 

@@ -20,7 +20,7 @@ TEST(Camera, NamedViewsLookFromTheirSide) {
   Camera camera;
   const struct {
     const char* name;
-    Eigen::Vector3d toEye;
+    Eigen::Vector3d to_eye;
     Eigen::Vector3d up;
   } views[] = {
       {"front", -Eigen::Vector3d::UnitY(), Eigen::Vector3d::UnitZ()},
@@ -33,7 +33,7 @@ TEST(Camera, NamedViewsLookFromTheirSide) {
   };
   for (const auto& view : views) {
     camera.setView(view.name);
-    expectVector(-camera.direction(), view.toEye, view.name);
+    expectVector(-camera.direction(), view.to_eye, view.name);
     expectVector(camera.up(), view.up, std::string(view.name) + " up");
   }
   EXPECT_EQ(Camera::viewNames().size(), 7u);
@@ -94,9 +94,9 @@ TEST(Camera, FramedSphereTouchesTheNearerBorder) {
     const Eigen::Vector3d side =
         width < height ? camera.direction().cross(camera.up()) : camera.up();
     const double alpha = std::asin(radius / d);
-    const Eigen::Vector3d toTangent =
+    const Eigen::Vector3d to_tangent =
         (std::cos(alpha) * camera.direction() + std::sin(alpha) * side).normalized();
-    const Eigen::Vector3d tangent = eye + std::sqrt(d * d - radius * radius) * toTangent;
+    const Eigen::Vector3d tangent = eye + std::sqrt(d * d - radius * radius) * to_tangent;
     EXPECT_NEAR((tangent - center).norm(), radius, 1e-9);
     const ScreenPoint p = camera.project(tangent, width, height);
     if (width < height) {

@@ -52,13 +52,13 @@ TEST(GlyphGeometry, IcosphereIsClosedUnitAndOutward) {
 TEST(GlyphGeometry, CylinderConeAndCubeAreOutwardWithUnitNormals) {
   for (const Mesh& mesh : {unitCylinderMesh(24), unitConeMesh(24), unitCubeMesh()}) {
     EXPECT_GT(signedVolume(mesh), 0.0);
-    EXPECT_LT((mesh.vertexNormals.rowwise().norm().array() - 1.0).abs().maxCoeff(), 1e-12);
+    EXPECT_LT((mesh.vertex_normals.rowwise().norm().array() - 1.0).abs().maxCoeff(), 1e-12);
     // Every face's winding agrees with its vertices' normals.
     for (Eigen::Index f = 0; f < mesh.triangles.rows(); ++f) {
       const Eigen::Vector3d a = mesh.vertices.row(mesh.triangles(f, 0));
       const Eigen::Vector3d b = mesh.vertices.row(mesh.triangles(f, 1));
       const Eigen::Vector3d c = mesh.vertices.row(mesh.triangles(f, 2));
-      const Eigen::Vector3d n = mesh.vertexNormals.row(mesh.triangles(f, 0));
+      const Eigen::Vector3d n = mesh.vertex_normals.row(mesh.triangles(f, 0));
       EXPECT_GT((b - a).cross(c - a).dot(n), 0.0);
     }
   }
@@ -72,14 +72,14 @@ TEST(GlyphGeometry, GripperFingersSitOutsideTheContactsAndThePalmBehind) {
   gripper.p = Eigen::Vector3d(0.0, 0.0, 0.0);
   gripper.q = Eigen::Vector3d(0.1, 0.0, 0.0);
   gripper.approach = Eigen::Vector3d(0.3, 0.0, -1.0);  // tilted: only its part orthogonal to q-p
-  gripper.fingerWidth = 0.02;
-  gripper.fingerDepth = 0.05;
+  gripper.finger_width = 0.02;
+  gripper.finger_depth = 0.05;
   const auto boxes = gripperBoxes(gripper);
   const Eigen::Vector3d closing = Eigen::Vector3d::UnitX();
   const Eigen::Vector3d approach = -Eigen::Vector3d::UnitZ();
   auto extentAlong = [](const OrientedBox& box, const Eigen::Vector3d& axis) {
     const double c = box.center.dot(axis);
-    const double h = (box.axes.transpose() * axis).cwiseAbs().dot(box.halfExtents);
+    const double h = (box.axes.transpose() * axis).cwiseAbs().dot(box.half_extents);
     return std::pair{c - h, c + h};
   };
   // Finger 0 lies entirely on the far side of p from q, touching p; finger 1 likewise for q.
@@ -89,13 +89,13 @@ TEST(GlyphGeometry, GripperFingersSitOutsideTheContactsAndThePalmBehind) {
   // Both fingers straddle the contacts along the approach, reaching past them by the overshoot.
   for (int i : {0, 1}) {
     const auto [back, tip] = extentAlong(boxes[static_cast<size_t>(i)], approach);
-    EXPECT_NEAR(tip, gripper.tipOvershoot * gripper.fingerDepth, 1e-12);
-    EXPECT_NEAR(tip - back, gripper.fingerDepth, 1e-12);
+    EXPECT_NEAR(tip, gripper.tip_overshoot * gripper.finger_depth, 1e-12);
+    EXPECT_NEAR(tip - back, gripper.finger_depth, 1e-12);
   }
   // The palm spans both fingers and lies behind them (against the approach).
-  const auto palmClosing = extentAlong(boxes[2], closing);
-  EXPECT_LE(palmClosing.first, extentAlong(boxes[0], closing).first + 1e-12);
-  EXPECT_GE(palmClosing.second, extentAlong(boxes[1], closing).second - 1e-12);
+  const auto palm_closing = extentAlong(boxes[2], closing);
+  EXPECT_LE(palm_closing.first, extentAlong(boxes[0], closing).first + 1e-12);
+  EXPECT_GE(palm_closing.second, extentAlong(boxes[1], closing).second - 1e-12);
   EXPECT_NEAR(extentAlong(boxes[2], approach).second, extentAlong(boxes[0], approach).first, 1e-12);
 
   gripper.approach = closing;

@@ -21,22 +21,22 @@ Mesh twoTriangles() {
 TEST(SceneGeometry, FaceColoursGoToEveryCornerAndFlatNormalsPerFace) {
   Scene scene;
   Mesh mesh = twoTriangles();
-  mesh.faceColors.resize(2, 3);
-  mesh.faceColors << 1, 0, 0, 0, 0, 1;
+  mesh.face_colors.resize(2, 3);
+  mesh.face_colors << 1, 0, 0, 0, 0, 1;
   mesh.shading = Shading::kFlat;
   scene.meshes.push_back(mesh);
   const SceneGeometry geometry = buildSceneGeometry(scene);
-  ASSERT_EQ(geometry.meshVertices.size(), 6u);
-  ASSERT_EQ(geometry.meshDraws.size(), 1u);
-  EXPECT_EQ(geometry.meshDraws[0].count, 6);
+  ASSERT_EQ(geometry.mesh_vertices.size(), 6u);
+  ASSERT_EQ(geometry.mesh_draws.size(), 1u);
+  EXPECT_EQ(geometry.mesh_draws[0].count, 6);
   for (int corner = 0; corner < 3; ++corner) {
-    EXPECT_EQ(geometry.meshVertices[static_cast<size_t>(corner)].color[0], 255);
-    EXPECT_EQ(geometry.meshVertices[static_cast<size_t>(corner)].color[2], 0);
-    EXPECT_FLOAT_EQ(geometry.meshVertices[static_cast<size_t>(corner)].normal[2], 1.0f);
-    EXPECT_EQ(geometry.meshVertices[static_cast<size_t>(3 + corner)].color[2], 255);
+    EXPECT_EQ(geometry.mesh_vertices[static_cast<size_t>(corner)].color[0], 255);
+    EXPECT_EQ(geometry.mesh_vertices[static_cast<size_t>(corner)].color[2], 0);
+    EXPECT_FLOAT_EQ(geometry.mesh_vertices[static_cast<size_t>(corner)].normal[2], 1.0f);
+    EXPECT_EQ(geometry.mesh_vertices[static_cast<size_t>(3 + corner)].color[2], 255);
   }
   // The second face tilts, so its flat normal differs from the first's.
-  EXPECT_LT(geometry.meshVertices[3].normal[2], 0.99f);
+  EXPECT_LT(geometry.mesh_vertices[3].normal[2], 0.99f);
 }
 
 TEST(SceneGeometry, FloatVerticesConvert) {
@@ -53,7 +53,7 @@ TEST(SceneGeometry, SmoothNormalsAverageAroundAVertex) {
   const SceneGeometry geometry = buildSceneGeometry(scene);
   // Vertex 0 is shared by both faces: its smooth normal is the same in both.
   for (int k = 0; k < 3; ++k) {
-    EXPECT_FLOAT_EQ(geometry.meshVertices[0].normal[k], geometry.meshVertices[3].normal[k]);
+    EXPECT_FLOAT_EQ(geometry.mesh_vertices[0].normal[k], geometry.mesh_vertices[3].normal[k]);
   }
 }
 
@@ -63,10 +63,10 @@ TEST(SceneGeometry, RejectsMalformedMeshes) {
   scene.meshes[0].triangles(1, 2) = 4;
   EXPECT_THROW(buildSceneGeometry(scene), std::invalid_argument);
   scene.meshes[0] = twoTriangles();
-  scene.meshes[0].vertexColors = Colors::Zero(3, 3);
+  scene.meshes[0].vertex_colors = Colors::Zero(3, 3);
   EXPECT_THROW(buildSceneGeometry(scene), std::invalid_argument);
-  scene.meshes[0].vertexColors = Colors::Zero(4, 3);
-  scene.meshes[0].faceColors = Colors::Zero(2, 3);
+  scene.meshes[0].vertex_colors = Colors::Zero(4, 3);
+  scene.meshes[0].face_colors = Colors::Zero(2, 3);
   EXPECT_THROW(buildSceneGeometry(scene), std::invalid_argument) << "both colour kinds";
   scene.meshes[0] = twoTriangles();
   scene.meshes[0].vertices(0, 0) = INFINITY;
@@ -90,24 +90,24 @@ TEST(SceneGeometry, GlyphsBecomeInstances) {
   const SceneGeometry geometry = buildSceneGeometry(scene);
   ASSERT_EQ(geometry.glyphs[kGlyphSphere].size(), 1u);
   const GlyphInstance& sphere = geometry.glyphs[kGlyphSphere][0];
-  EXPECT_FLOAT_EQ(sphere.modelRows[0], 0.5f);
-  EXPECT_FLOAT_EQ(sphere.modelRows[3], 1.0f);
-  EXPECT_FLOAT_EQ(sphere.modelRows[7], 2.0f);
-  EXPECT_FLOAT_EQ(sphere.modelRows[11], 3.0f);
-  EXPECT_FLOAT_EQ(sphere.normalColumns[0], 2.0f);
+  EXPECT_FLOAT_EQ(sphere.model_rows[0], 0.5f);
+  EXPECT_FLOAT_EQ(sphere.model_rows[3], 1.0f);
+  EXPECT_FLOAT_EQ(sphere.model_rows[7], 2.0f);
+  EXPECT_FLOAT_EQ(sphere.model_rows[11], 3.0f);
+  EXPECT_FLOAT_EQ(sphere.normal_columns[0], 2.0f);
   EXPECT_EQ(geometry.glyphs[kGlyphCylinder].size(), 2u) << "arrow shaft and world segment";
   EXPECT_EQ(geometry.glyphs[kGlyphCone].size(), 1u);
   EXPECT_EQ(geometry.glyphs[kGlyphBox].size(), 3u);
-  ASSERT_EQ(geometry.screenSegments.size(), 1u);
-  EXPECT_FLOAT_EQ(geometry.screenSegments[0].halfWidthPixels, 1.0f);
-  ASSERT_EQ(geometry.screenPoints.size(), 1u);
-  EXPECT_FLOAT_EQ(geometry.screenPoints[0].halfWidthPixels, 2.5f);
+  ASSERT_EQ(geometry.screen_segments.size(), 1u);
+  EXPECT_FLOAT_EQ(geometry.screen_segments[0].half_width_pixels, 1.0f);
+  ASSERT_EQ(geometry.screen_points.size(), 1u);
+  EXPECT_FLOAT_EQ(geometry.screen_points[0].half_width_pixels, 2.5f);
 
   // The unit cone's apex (0, 0, 1) lands at origin + length * unit direction.
   const GlyphInstance& cone = geometry.glyphs[kGlyphCone][0];
-  const Eigen::Vector3f tip(cone.modelRows[2] + cone.modelRows[3],
-                            cone.modelRows[6] + cone.modelRows[7],
-                            cone.modelRows[10] + cone.modelRows[11]);
+  const Eigen::Vector3f tip(cone.model_rows[2] + cone.model_rows[3],
+                            cone.model_rows[6] + cone.model_rows[7],
+                            cone.model_rows[10] + cone.model_rows[11]);
   EXPECT_LT((tip - Eigen::Vector3f(0, 0, 1)).norm(), 1e-6f);
 }
 
