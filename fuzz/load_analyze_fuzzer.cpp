@@ -19,8 +19,8 @@
 #include "app/files/analysis_json.h"
 #include "app/files/model_ply.h"
 #include "app/pipeline/analysis.h"
-#include "core/errors.h"
 #include "core/model/implosion.h"
+#include "core/util/errors.h"
 
 namespace {
 

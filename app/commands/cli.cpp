@@ -18,7 +18,7 @@
 #include "app/commands/sheet_command.h"
 #include "app/commands/turntable_command.h"
 #include "app/files/output_files.h"
-#include "core/errors.h"
+#include "core/util/errors.h"
 
 namespace dk {
 

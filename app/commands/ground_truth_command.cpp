@@ -8,9 +8,9 @@
 
 #include "app/files/analysis_json.h"
 #include "app/files/output_files.h"
-#include "core/errors.h"
 #include "core/mesh/mesh_topology.h"
 #include "core/mesh/normalization.h"
+#include "core/util/errors.h"
 
 namespace dk {
 

@@ -3,7 +3,7 @@
 #include <memory>
 
 #include "app/commands/sheet_command.h"
-#include "core/errors.h"
+#include "core/util/errors.h"
 
 namespace dk {
 

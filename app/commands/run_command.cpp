@@ -5,7 +5,7 @@
 #include <vector>
 
 #include "app/commands/sheet_command.h"
-#include "core/errors.h"
+#include "core/util/errors.h"
 
 namespace dk {
 

@@ -10,9 +10,10 @@
 #include <stdexcept>
 #include <unordered_map>
 
-#include "core/errors.h"
 #include "core/mesh/surface_query.h"
 #include "core/model/wave_fronts.h"
+#include "core/util/errors.h"
+#include "core/util/number_text.h"
 #include "render/scene/colormaps.h"
 #include "render/scene/glyph_geometry.h"
 
@@ -40,18 +41,10 @@ std::string withMinus(std::string s) {
 }
 
 std::string general(double v, int significant = 3) {
-  char buffer[64];
-  std::snprintf(buffer, sizeof buffer, "%.*g", significant, v);
-  return withMinus(buffer);
+  return withMinus(significantDigits(v, significant));
 }
 
-std::string fixed(double v, int decimals) {
-  char buffer[64];
-  std::snprintf(buffer, sizeof buffer, "%.*f", decimals, v);
-  std::string s = buffer;
-  if (s == "-0" || s.find_first_not_of("-0.") == std::string::npos) s.erase(0, s[0] == '-');
-  return withMinus(s);
-}
+std::string fixed(double v, int decimals) { return withMinus(fixedDigits(v, decimals)); }
 
 std::string degrees(double radians) { return fixed(radians * 180.0 / kPi, 1) + "\u00b0"; }
 

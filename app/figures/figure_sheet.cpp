@@ -10,7 +10,7 @@
 #include <set>
 
 #include "app/files/output_files.h"
-#include "core/errors.h"
+#include "core/util/errors.h"
 #include "render/image/color_bar.h"
 #include "render/image/figure_layout.h"
 #include "render/image/image_io.h"

@@ -5,26 +5,18 @@
 #include <cstdio>
 #include <string>
 
+#include "core/util/number_text.h"
 #include "render/scene/colormaps.h"
 
 namespace dk {
 
 namespace {
 
-std::string shortNumber(double v) {
-  char buffer[32];
-  std::snprintf(buffer, sizeof buffer, "%g", std::round(v * 1000.0) / 1000.0);
-  return buffer;
-}
+// a, b, c and the grid as given, to three decimals at most ("3.9", "0.5", "10").
+std::string shortNumber(double v) { return significantDigits(std::round(v * 1000.0) / 1000.0, 6); }
 
 std::string triple(const QualitySetting& s) {
   return shortNumber(s.a) + ", " + shortNumber(s.b) + ", " + shortNumber(s.c);
-}
-
-std::string fixed2(double v) {
-  char buffer[32];
-  std::snprintf(buffer, sizeof buffer, "%.2f", v);
-  return buffer;
 }
 
 // A setting under which the planner returned no pair (c = 0 makes every F zero) has no
@@ -68,11 +60,11 @@ render::LinePlot drawPrCurves(const EvalResult& r, const EvalOptions& o, render:
   const PrecisionRecall& best = r.selection.best.counts;
   highlights.push_back(
       {prPoint(best),
-       "best (" + triple(r.selection.best.setting) + "): F = " + fixed2(best.fMeasure()),
+       "best (" + triple(r.selection.best.setting) + "): F = " + fixedDigits(best.fMeasure(), 2),
        {0.0f, 0.0f, 0.0f}});
   highlights.push_back(
       {prPoint(r.paper.counts),
-       "paper (" + triple(r.paper.setting) + "): F = " + fixed2(r.paper.counts.fMeasure()),
+       "paper (" + triple(r.paper.setting) + "): F = " + fixedDigits(r.paper.counts.fMeasure(), 2),
        {0.45f, 0.45f, 0.45f}});
 
   render::LinePlotOptions po;

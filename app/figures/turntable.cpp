@@ -13,20 +13,17 @@
 #include "app/files/output_files.h"
 #include "app/jobs/encoder_thread.h"
 #include "app/jobs/terminal_progress.h"
-#include "core/errors.h"
+#include "core/util/errors.h"
+#include "core/util/stopwatch.h"
 #include "render/image/video_encoding.h"
 
 namespace dk {
 
 namespace {
 
-using Clock = std::chrono::steady_clock;
 using Vec3 = Eigen::Vector3d;
 
 constexpr double kPi = 3.14159265358979323846;
-double msSince(Clock::time_point start) {
-  return std::chrono::duration<double, std::milli>(Clock::now() - start).count();
-}
 
 // ---- The orbit.
 
@@ -180,12 +177,12 @@ void validate(const TurntableOptions& o) {
 
 TurntableTimings writeTurntable(const Analysis& analysis, const TurntableOptions& o,
                                 FigureRenderer& renderer, const std::filesystem::path& dir) {
-  const auto start = Clock::now();
+  const Stopwatch total;
   validate(o);
   TurntableTimings timings;
   const std::vector<TurntableLayer> layers = parseTurntableLayers(o.layers);
 
-  auto stage = Clock::now();
+  Stopwatch stage;
   const ObjectDisplay display = prepareObjectDisplay(analysis, viewAxesFor(o.up_axis));
   const TurntableScene scene = buildTurntableScene(analysis, display, layers);
   const int bar_height = captionBarHeight(o.size, scene.details.size());
@@ -194,7 +191,7 @@ TurntableTimings writeTurntable(const Analysis& analysis, const TurntableOptions
       drawCaptionBar(scene, o.size, bar_height, captionTextPx(o.size), renderer.text());
   const std::vector<render::Camera> cameras =
       orbitCameras(display, scene.fit_points, o, o.size, view_height);
-  timings.render_ms += msSince(stage);
+  timings.render_ms += stage.ms();
 
   std::error_code exists_error;
   const bool made_dir = !std::filesystem::exists(dir, exists_error);
@@ -244,7 +241,7 @@ TurntableTimings writeTurntable(const Analysis& analysis, const TurntableOptions
     PanelView view;
     view.scene = scene.scene;
     for (int i = 0; i < o.frames; ++i) {
-      stage = Clock::now();
+      stage = Stopwatch();
       view.camera = cameras[static_cast<size_t>(i)];
       view.labels.clear();
       const Vec3 to_eye = -view.camera.direction();
@@ -255,7 +252,7 @@ TurntableTimings writeTurntable(const Analysis& analysis, const TurntableOptions
       caption.copyTo(frame.rowRange(view_height, o.size));
       const double readback = renderer.lastRenderTimings().readback_ms;
       timings.readback_ms += readback;
-      timings.render_ms += msSince(stage) - readback;
+      timings.render_ms += stage.ms() - readback;
       // A push fails only after its encoder failed; join() below rethrows the error.
       if (!h264_thread.push(frame) || !webp_thread.push(frame)) break;
       ++timings.frames;
@@ -287,7 +284,7 @@ TurntableTimings writeTurntable(const Analysis& analysis, const TurntableOptions
     clean_up(mp4_tmp);
     throw OutputError(mp4.string() + ": cannot rename into place: " + error.message());
   }
-  timings.total_ms = msSince(start);
+  timings.total_ms = total.ms();
   return timings;
 }
 

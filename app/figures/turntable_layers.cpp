@@ -5,7 +5,7 @@
 #include <filesystem>
 #include <optional>
 
-#include "core/errors.h"
+#include "core/util/errors.h"
 
 namespace dk {
 

@@ -12,7 +12,7 @@
 #include <optional>
 #include <string_view>
 
-#include "core/errors.h"
+#include "core/util/errors.h"
 
 namespace dk {
 

@@ -6,7 +6,7 @@
 #include <nlohmann/json.hpp>
 
 #include "app/files/contact_pairs_file.h"
-#include "core/errors.h"
+#include "core/util/errors.h"
 
 namespace dk {
 

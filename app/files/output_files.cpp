@@ -6,7 +6,7 @@
 #include <stdexcept>
 #include <system_error>
 
-#include "core/errors.h"
+#include "core/util/errors.h"
 
 namespace dk {
 

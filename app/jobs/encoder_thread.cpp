@@ -5,6 +5,8 @@
 #include <chrono>
 #include <utility>
 
+#include "core/util/stopwatch.h"
+
 namespace dk {
 
 bool FrameQueue::push(cv::Mat frame) {
@@ -51,21 +53,17 @@ EncoderThread::EncoderThread(std::string name, std::function<void(const cv::Mat&
 EncoderThread::~EncoderThread() { stop(); }
 
 void EncoderThread::run() {
-  using Clock = std::chrono::steady_clock;
-  const auto ms = [](Clock::time_point start) {
-    return std::chrono::duration<double, std::milli>(Clock::now() - start).count();
-  };
   pthread_setname_np(pthread_self(), name_.substr(0, 15).c_str());
   try {
     while (std::optional<cv::Mat> frame = queue_.pop()) {
-      const auto start = Clock::now();
+      const Stopwatch busy;
       add_(*frame);
-      busy_ms_ += ms(start);
+      busy_ms_ += busy.ms();
     }
     if (!aborted_) {
-      const auto start = Clock::now();
+      const Stopwatch busy;
       finish_();
-      busy_ms_ += ms(start);
+      busy_ms_ += busy.ms();
     }
   } catch (...) {
     error_ = std::current_exception();

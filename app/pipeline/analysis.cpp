@@ -4,8 +4,9 @@
 #include <chrono>
 #include <cstdio>
 
-#include "core/errors.h"
 #include "core/mesh/surface_query.h"
+#include "core/util/errors.h"
+#include "core/util/number_text.h"
 
 namespace dk {
 
@@ -17,12 +18,6 @@ double msSince(Clock::time_point start) {
   return std::chrono::duration<double, std::milli>(Clock::now() - start).count();
 }
 
-std::string general(double value) {
-  char buffer[32];
-  std::snprintf(buffer, sizeof buffer, "%.3g", value);
-  return buffer;
-}
-
 // Fit problems are warnings, never silent: the figures and the JSON show them too.
 void addFitWarnings(const FitQuality& q, int nodes, std::vector<std::string>& warnings) {
   const std::string of = " of " + std::to_string(nodes) + " nodes ";
@@ -31,10 +26,10 @@ void addFitWarnings(const FitQuality& q, int nodes, std::vector<std::string>& wa
                        "folded over (normal opposes the surface)");
   if (q.bridging_nodes > 0)
     warnings.push_back("fit: " + std::to_string(q.bridging_nodes) + of +
-                       "bridge a hole or concavity (up to " + general(q.max_distance) +
+                       "bridge a hole or concavity (up to " + significantDigits(q.max_distance) +
                        " from the surface); they are never contacts");
   if (q.coverage_max > 0.1)
-    warnings.push_back("fit: part of the surface is " + general(q.coverage_max) +
+    warnings.push_back("fit: part of the surface is " + significantDigits(q.coverage_max) +
                        " (unit frame) from the model: thin parts may be truncated");
 }
 

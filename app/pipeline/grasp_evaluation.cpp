@@ -3,9 +3,10 @@
 #include <cstdio>
 #include <set>
 
-#include "core/errors.h"
 #include "core/grasp/gripper_clearance.h"
 #include "core/mesh/surface_query.h"
+#include "core/util/errors.h"
+#include "core/util/number_text.h"
 
 namespace dk {
 
@@ -26,12 +27,6 @@ int nearestNode(const Points& positions, const Eigen::Vector3d& p_unit) {
     }
   }
   return best;
-}
-
-std::string general(double value) {
-  char buffer[32];
-  std::snprintf(buffer, sizeof buffer, "%.3g", value);
-  return buffer;
 }
 
 }  // namespace
@@ -84,7 +79,7 @@ EvaluatedObject evaluateObject(const EvalObject& object, const EvalOptions& opti
       if (off > kFarFromSurface)
         e.warnings.push_back("ground truth: pair " + std::to_string(t + 1) + " of " +
                              object.pairs_path + ": a point is " +
-                             general(m.surface_distance[end]) +
+                             significantDigits(m.surface_distance[end]) +
                              " from the surface (wrong frame or units?)");
       ++end;
     }

@@ -4,7 +4,7 @@
 #include <fstream>
 #include <system_error>
 
-#include "core/errors.h"
+#include "core/util/errors.h"
 
 namespace dk {
 

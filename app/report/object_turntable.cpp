@@ -1,7 +1,7 @@
 #include "app/report/object_turntable.h"
 
 #include "app/figures/turntable.h"
-#include "core/errors.h"
+#include "core/util/errors.h"
 
 namespace dk {
 

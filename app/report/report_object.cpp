@@ -10,7 +10,7 @@
 #include "app/files/output_files.h"
 #include "app/report/object_summary.h"
 #include "app/report/report_pages.h"
-#include "core/errors.h"
+#include "core/util/errors.h"
 #include "render/image/image_io.h"
 
 namespace dk {

@@ -5,6 +5,7 @@
 
 #include "app/files/output_files.h"
 #include "app/report/page_escape.h"
+#include "core/util/number_text.h"
 
 namespace dk {
 
@@ -45,12 +46,6 @@ std::string head(const std::string& title) {
          htmlEscape(title) + "</title>\n<style>" + kStyle + "</style>\n</head>\n<body>\n";
 }
 
-std::string formatNumber(double value, const char* format) {
-  char text[64];
-  std::snprintf(text, sizeof text, format, value);
-  return text;
-}
-
 std::string meshFileName(const ObjectSummary& o) {
   const std::string file = fs::path(o.status.mesh).filename().string();
   return file.empty() ? o.name : file;
@@ -66,12 +61,12 @@ std::string resultText(const ObjectSummary& o) {
 }
 
 std::string bestText(const ObjectSummary& o) {
-  return o.best_quality ? formatNumber(*o.best_quality, "%.3f") : "\u2013";
+  return o.best_quality ? fixedDigits(*o.best_quality, 3) : "\u2013";
 }
 
 std::string fitText(const ObjectSummary& o) {
-  return o.analysed ? formatNumber(o.fit_node_max, "%.2g") + " / " +
-                          formatNumber(o.fit_coverage_max, "%.2g")
+  return o.analysed ? significantDigits(o.fit_node_max, 2) + " / " +
+                          significantDigits(o.fit_coverage_max, 2)
                     : "\u2013";
 }
 

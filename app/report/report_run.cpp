@@ -16,7 +16,7 @@
 #include "app/report/object_names.h"
 #include "app/report/object_summary.h"
 #include "app/report/report_pages.h"
-#include "core/errors.h"
+#include "core/util/errors.h"
 
 namespace dk {
 

@@ -5,7 +5,8 @@
 #include <cstdio>
 #include <string>
 
-#include "core/errors.h"
+#include "core/util/errors.h"
+#include "core/util/number_text.h"
 
 namespace dk {
 
@@ -15,19 +16,11 @@ double msSince(std::chrono::steady_clock::time_point start) {
       .count();
 }
 
-// Shortest text that reads back as the same number: "0.5", "100", "1e-07" (std::to_string would
-// print "100.000000", and an int option as a double).
-std::string shortNumber(double v) {
-  char text[32];
-  std::snprintf(text, sizeof text, "%.15g", v);
-  return text;
-}
-
 template <typename T>
 void requireRange(T value, T lo, T hi, const char* name) {
   if (!(value >= lo && value <= hi))
-    throw UsageError(std::string(name) + " must be in [" + shortNumber(lo) + ", " +
-                     shortNumber(hi) + "], got " + shortNumber(value));
+    throw UsageError(std::string(name) + " must be in [" + exactDigits(lo) + ", " +
+                     exactDigits(hi) + "], got " + exactDigits(value));
 }
 }  // namespace
 

@@ -7,7 +7,7 @@
 #include <memory>
 #include <vector>
 
-#include "core/errors.h"
+#include "core/util/errors.h"
 
 namespace dk::mesh_io {
 

@@ -11,8 +11,8 @@
 #include <string_view>
 #include <vector>
 
-#include "core/errors.h"
 #include "core/io/mesh_file_reading.h"
+#include "core/util/errors.h"
 
 namespace dk::mesh_io {
 

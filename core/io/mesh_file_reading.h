@@ -8,8 +8,8 @@
 #include <string>
 #include <string_view>
 
-#include "core/errors.h"
 #include "core/io/mesh_loading.h"
+#include "core/util/errors.h"
 
 namespace dk::mesh_io {
 

@@ -20,12 +20,12 @@
 #include <utility>
 #include <vector>
 
-#include "core/errors.h"
 #include "core/io/binary_stl_reader.h"
 #include "core/io/mesh_file_checks.h"
 #include "core/io/mesh_file_reading.h"
 #include "core/io/obj_reader.h"
 #include "core/mesh/mesh_repair.h"
+#include "core/util/errors.h"
 
 namespace dk {
 namespace {

@@ -15,7 +15,7 @@
 #include <string_view>
 #include <vector>
 
-#include "core/errors.h"
+#include "core/util/errors.h"
 
 namespace dk::mesh_io {
 

@@ -4,12 +4,12 @@
 #include <chrono>
 #include <string>
 
-#include "core/errors.h"
 #include "core/model/chart/area_equalization.h"
 #include "core/model/chart/spherical_fit.h"
 #include "core/model/chart/spherical_parameterization.h"
 #include "core/model/cone_curvature.h"
 #include "core/model/node_normals.h"
+#include "core/util/errors.h"
 
 namespace dk {
 

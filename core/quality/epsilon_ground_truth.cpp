@@ -4,10 +4,10 @@
 #include <cmath>
 #include <string>
 
-#include "core/errors.h"
 #include "core/mesh/surface_query.h"
 #include "core/mesh/surface_samples.h"
 #include "core/quality/pair_epsilon.h"
+#include "core/util/errors.h"
 
 namespace dk {
 

@@ -12,9 +12,10 @@
 #include <utility>
 #include <vector>
 
-#include "core/errors.h"
 #include "core/mesh/mesh_topology.h"
 #include "core/mesh/vertex_triangles.h"
+#include "core/util/errors.h"
+#include "core/util/number_text.h"
 
 // KSB12 below: Kazhdan, Solomon and Ben-Chen, "Can mean-curvature flow be modified to be
 // non-singular?", SGP 2012.
@@ -46,13 +47,6 @@ constexpr double kCentroidTolerance = 1e-6;
 constexpr double kMaxMobiusStep = 0.5;
 // Step halvings tried before a centring step is given up.
 constexpr int kMobiusBacktracks = 10;
-
-std::string formatNumber(double value) {
-  std::ostringstream out;
-  out.precision(3);
-  out << value;
-  return out.str();
-}
 
 Eigen::Vector3d point(const Embedding& x, int i) { return x.row(i).transpose(); }
 
@@ -393,7 +387,7 @@ std::string topologyProblem(const TriangleMesh& mesh) {
                            .cross(mesh.vertices.row(mesh.triangles(f, 2)).transpose() - r));
   }
   if (!(volume > 0.0)) {
-    return "the triangles face inward (enclosed volume " + formatNumber(volume / 6.0) +
+    return "the triangles face inward (enclosed volume " + significantDigits(volume / 6.0) +
            "); the map would come out inverted";
   }
   return {};
@@ -608,8 +602,8 @@ SphericalParameterization parameterizeOnSphere(const TriangleMesh& mesh_unit,
   result.valid = flow.converged && result.inverted_triangles == 0;
   if (!flow.converged) {
     result.failure = "the flow had not settled after " + std::to_string(options.max_iterations) +
-                     " steps (sphericity " + formatNumber(result.sphericity) + ", tolerance " +
-                     formatNumber(options.sphericity_tolerance) + ")";
+                     " steps (sphericity " + significantDigits(result.sphericity) + ", tolerance " +
+                     significantDigits(options.sphericity_tolerance) + ")";
   } else if (result.inverted_triangles > 0) {
     result.failure = std::to_string(result.inverted_triangles) +
                      " triangles are inverted on the sphere (the map folds)";

@@ -22,9 +22,9 @@
 #include <string>
 #include <vector>
 
-#include "core/errors.h"
 #include "core/io/mesh_loading.h"
 #include "core/mesh/mesh_topology.h"
+#include "core/util/errors.h"
 #include "tests/app/support/run_binary.h"
 
 namespace dk {

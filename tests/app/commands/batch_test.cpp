@@ -20,7 +20,7 @@
 #include <tuple>
 #include <vector>
 
-#include "core/errors.h"
+#include "core/util/errors.h"
 #include "tests/app/support/report_test_support.h"
 
 namespace dk {

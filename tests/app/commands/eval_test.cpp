@@ -16,11 +16,11 @@
 
 #include "app/files/eval_dataset.h"
 #include "app/pipeline/grasp_evaluation.h"
-#include "core/errors.h"
 #include "core/io/mesh_loading.h"
 #include "core/mesh/mesh_topology.h"
 #include "core/mesh/normalization.h"
 #include "core/quality/pair_epsilon.h"
+#include "core/util/errors.h"
 #include "tests/app/support/run_binary.h"
 
 namespace dk {

@@ -12,7 +12,7 @@
 #include <vector>
 
 #include "app/files/contact_pairs_file.h"
-#include "core/errors.h"
+#include "core/util/errors.h"
 #include "tests/app/support/run_binary.h"
 
 namespace dk {

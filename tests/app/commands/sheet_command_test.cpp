@@ -13,7 +13,7 @@
 #include <sstream>
 
 #include "app/commands/run_command.h"
-#include "core/errors.h"
+#include "core/util/errors.h"
 
 namespace dk {
 namespace {

@@ -18,7 +18,7 @@
 #include "app/figures/figure_scenes.h"
 #include "app/figures/figure_sheet.h"
 #include "app/pipeline/analysis.h"
-#include "core/errors.h"
+#include "core/util/errors.h"
 #include "render/scene/colormaps.h"
 #include "tests/app/support/sphere_obj.h"
 

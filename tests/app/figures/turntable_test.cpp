@@ -20,7 +20,7 @@
 #include "app/figures/turntable_layers.h"
 #include "app/jobs/terminal_progress.h"
 #include "app/pipeline/analysis.h"
-#include "core/errors.h"
+#include "core/util/errors.h"
 #include "render/image/video_encoding.h"
 #include "tests/app/support/run_binary.h"
 #include "tests/app/support/sphere_obj.h"

@@ -14,7 +14,7 @@
 #include "app/report/object_names.h"
 #include "app/report/object_summary.h"
 #include "app/report/page_escape.h"
-#include "core/errors.h"
+#include "core/util/errors.h"
 
 namespace dk {
 namespace {

@@ -11,7 +11,7 @@
 #include <string>
 #include <vector>
 
-#include "core/errors.h"
+#include "core/util/errors.h"
 #include "tests/app/support/report_test_support.h"
 
 namespace dk {

@@ -2,8 +2,8 @@
 
 #include <gtest/gtest.h>
 
-#include "core/errors.h"
 #include "core/grasp/grasp_synthesis.h"
+#include "core/util/errors.h"
 #include "tests/core/support/test_pipeline.h"
 #include "tests/core/support/test_shapes.h"
 

@@ -15,8 +15,8 @@
 #include <string>
 #include <vector>
 
-#include "core/errors.h"
 #include "core/mesh/mesh_repair.h"
+#include "core/util/errors.h"
 
 namespace dk {
 namespace {

@@ -9,9 +9,9 @@
 #include <numbers>
 #include <random>
 
-#include "core/errors.h"
 #include "core/mesh/surface_samples.h"
 #include "core/quality/pair_epsilon.h"
+#include "core/util/errors.h"
 #include "tests/core/support/test_pipeline.h"
 #include "tests/core/support/test_shapes.h"
 

@@ -10,8 +10,8 @@
 #include <stdexcept>
 #include <string>
 
-#include "core/errors.h"
 #include "core/io/mesh_loading.h"
+#include "core/util/errors.h"
 #include "tests/core/support/test_shapes.h"
 
 namespace dk {
