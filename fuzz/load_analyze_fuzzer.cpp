@@ -17,6 +17,7 @@
 #include <string>
 
 #include "app/files/analysis_json.h"
+#include "app/files/json_text.h"
 #include "app/files/model_ply.h"
 #include "app/pipeline/analysis.h"
 #include "core/model/implosion.h"

@@ -1,10 +1,9 @@
 // `dkgrasp analyze MESH [-o DIR] [--level L] [--per-node]`: analysis.json and model.ply.
 #pragma once
 
-#include <CLI/CLI.hpp>
 #include <filesystem>
-#include <functional>
 
+#include "app/commands/command_line.h"
 #include "app/pipeline/analysis.h"
 
 namespace dk {
@@ -16,10 +15,11 @@ struct AnalyzeCommandOptions {
   bool per_node = false;          ///< add per-node arrays to analysis.json
 };
 
-/// Registers the options shared by every command that analyses a mesh (level, limits, ...).
-void addAnalysisFlags(CLI::App& command, AnalysisOptions& options);
+/// Registers on `command` the flags shared by every command that analyses a mesh (level,
+/// limits, F's parameters, the gripper, ε), each bound to the field it sets.
+void addAnalysisFlags(CommandLine& cli, CLI::App* command, AnalysisOptions& options);
 
-/// Registers `analyze` on `app`; `run` is set to the command's action.
-void addAnalyzeCommand(CLI::App& app, std::function<int()>& run);
+/// Registers `analyze`.
+void addAnalyzeCommand(CommandLine& cli);
 
 }  // namespace dk

@@ -3,8 +3,10 @@
 // shards run anywhere (Slurm job arrays, Kubernetes indexed Jobs, GNU parallel; docs/scale.md).
 #pragma once
 
-#include <CLI/CLI.hpp>
-#include <functional>
+#include <string>
+#include <utility>
+
+#include "app/commands/command_line.h"
 
 namespace dk {
 
@@ -13,7 +15,7 @@ namespace dk {
 /// sharing one DIR do not overwrite each other's pages).
 std::pair<std::string, std::string> shardPageNames(int index, int count);
 
-/// Registers `batch` on `app`; `run` is set to the command's action.
-void addBatchCommand(CLI::App& app, std::function<int()>& run);
+/// Registers `batch`.
+void addBatchCommand(CommandLine& cli);
 
 }  // namespace dk

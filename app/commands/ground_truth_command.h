@@ -2,10 +2,9 @@
 // truth of `eval` (docs/eval.md), as JSON {"pairs": [{"p", "q", "epsilon"}]} in input coordinates.
 #pragma once
 
-#include <CLI/CLI.hpp>
-#include <functional>
 #include <string>
 
+#include "app/commands/command_line.h"
 #include "core/io/mesh_loading.h"
 #include "core/quality/epsilon_ground_truth.h"
 
@@ -23,7 +22,7 @@ struct GroundTruthCommandOptions {
 /// (atomically). Prints its path and, on stderr, what the search cost.
 int runGroundTruth(const GroundTruthCommandOptions& options);
 
-/// Registers `ground-truth` on `app`; `run` is set to the command's action.
-void addGroundTruthCommand(CLI::App& app, std::function<int()>& run);
+/// Registers `ground-truth`.
+void addGroundTruthCommand(CommandLine& cli);
 
 }  // namespace dk

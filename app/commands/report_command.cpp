@@ -2,6 +2,7 @@
 
 #include <memory>
 
+#include "app/commands/exit_codes.h"
 #include "app/commands/sheet_command.h"
 #include "core/util/errors.h"
 
@@ -20,25 +21,25 @@ void validateRun(const ReportRunOptions& o) {
 
 }  // namespace
 
-void addReportFlags(CLI::App& command, ReportRunOptions& o) {
-  addSheetFlags(command, o.object.sheet, o.out_dir);
-  command.get_option("--out")
+void addReportFlags(CommandLine& cli, CLI::App* command, ReportRunOptions& o) {
+  addSheetFlags(cli, command, o.object.sheet, o.out_dir);
+  command->get_option("--out")
       ->required()
       ->description("output folder: objects in DIR/<name>/, pages in DIR/")
       ->group(kRunGroup);
-  command.add_option("--jobs,-j", o.jobs, "objects in parallel (worker processes), 1..256")
+  command->add_option("--jobs,-j", o.jobs, "objects in parallel (worker processes), 1..256")
       ->capture_default_str()
       ->group(kRunGroup);
-  command.add_flag("--verbose,-v", o.verbose, "one line per object: time, VmRSS and VmHWM")
+  command->add_flag("--verbose,-v", o.verbose, "one line per object: time, VmRSS and VmHWM")
       ->group(kRunGroup);
   ObjectTurntableOptions& t = o.object.turntable;
-  command.add_option("--turntable-frames", t.frames, "turntable frames per turn (0: none)")
+  cli.option(command, "turntable.frames", "--turntable-frames", t.frames,
+             "turntable frames per turn (0: none)")
       ->capture_default_str();
-  command.add_option("--turntable-size", t.size, "turntable pixels (square)")
+  cli.option(command, "turntable.size", "--turntable-size", t.size, "turntable pixels (square)")
       ->capture_default_str();
-  command
-      .add_option("--turntable-layers", t.layers,
-                  "turntable layers, comma-separated (default: the turntable's)")
+  cli.option(command, "turntable.layers", "--turntable-layers", t.layers,
+             "turntable layers, comma-separated (default: the turntable's)")
       ->delimiter(',');
 }
 
@@ -64,38 +65,41 @@ void prepareReport(const CLI::App& command, ReportRunOptions& o, const std::stri
   o.object.fingerprint = fingerprint;
 }
 
-void addReportCommand(CLI::App& app, std::function<int()>& run) {
+void addReportCommand(CommandLine& cli) {
   struct Inputs {
     ReportRunOptions run;
     std::vector<std::string> meshes;
     std::vector<std::filesystem::path> merge;
+    const CLI::App* command = nullptr;  ///< for the fingerprint of the flags given
   };
   auto inputs = std::make_shared<Inputs>();
-  CLI::App* command = app.add_subcommand(
+  CLI::App* command = cli.addCommand(
       "report",
       "Analyse and draw several meshes: DIR/<name>/ with each object's sheet, panels, "
-      "turntable and analysis.json, and DIR/index.html and DIR/report.md listing them all");
+      "turntable and analysis.json, and DIR/index.html and DIR/report.md listing them all",
+      [inputs] {
+        if (!inputs->merge.empty()) {
+          if (!inputs->meshes.empty())
+            throw UsageError("report: give MESH... or --merge DIR..., not both");
+          return static_cast<int>(mergeReports(inputs->merge, inputs->run.out_dir) ? kExitOk
+                                                                                   : kExitPartial);
+        }
+        if (inputs->meshes.empty())
+          throw UsageError("report: MESH is required (or --merge DIR...)");
+        prepareReport(*inputs->command, inputs->run, inputs->meshes.front());
+        std::vector<size_t> all(inputs->meshes.size());
+        for (size_t i = 0; i < all.size(); ++i) all[i] = i;
+        return static_cast<int>(runReport(inputs->meshes, all, inputs->run) ? kExitOk
+                                                                            : kExitPartial);
+      });
+  inputs->command = command;
   command->add_option("MESH", inputs->meshes, "input meshes (OBJ, STL, PLY, OFF, ...)");
   command
       ->add_option("--merge", inputs->merge,
                    "write only the pages, for the object folders already in these DIRs "
                    "(e.g. the shards of a batch)")
       ->group(kRunGroup);
-  addReportFlags(*command, inputs->run);
-  command->callback([inputs, command, &run] {
-    run = [inputs, command] {
-      if (!inputs->merge.empty()) {
-        if (!inputs->meshes.empty())
-          throw UsageError("report: give MESH... or --merge DIR..., not both");
-        return mergeReports(inputs->merge, inputs->run.out_dir);
-      }
-      if (inputs->meshes.empty()) throw UsageError("report: MESH is required (or --merge DIR...)");
-      prepareReport(*command, inputs->run, inputs->meshes.front());
-      std::vector<size_t> all(inputs->meshes.size());
-      for (size_t i = 0; i < all.size(); ++i) all[i] = i;
-      return runReport(inputs->meshes, all, inputs->run);
-    };
-  });
+  addReportFlags(cli, command, inputs->run);
 }
 
 }  // namespace dk

@@ -3,17 +3,16 @@
 // `dkgrasp report --merge DIR... -o OUT`: the pages again, for the object folders of DIRs.
 #pragma once
 
-#include <CLI/CLI.hpp>
-#include <functional>
 #include <string>
 
+#include "app/commands/command_line.h"
 #include "app/report/report_run.h"
 
 namespace dk {
 
 /// Registers the flags report and batch share: -o (required), --jobs, --verbose, the sheet's
 /// and analysis' flags, --turntable-frames/-size/-layers.
-void addReportFlags(CLI::App& command, ReportRunOptions& options);
+void addReportFlags(CommandLine& cli, CLI::App* command, ReportRunOptions& options);
 
 /// Validates every option (before any work) and sets options.object.fingerprint from the
 /// flags given on `command`, except those that only steer the run (-o, --jobs, --shard, ...).
@@ -21,7 +20,7 @@ void addReportFlags(CLI::App& command, ReportRunOptions& options);
 void prepareReport(const CLI::App& command, ReportRunOptions& options,
                    const std::string& first_mesh);
 
-/// Registers `report` on `app`; `run` is set to the command's action.
-void addReportCommand(CLI::App& app, std::function<int()>& run);
+/// Registers `report`.
+void addReportCommand(CommandLine& cli);
 
 }  // namespace dk

@@ -28,22 +28,23 @@ std::filesystem::path findBundledSample(const std::string& name) {
                    "bundled sample not found (looked in " + looked + "); give a MESH to run on");
 }
 
-void addRunCommand(CLI::App& app, std::function<int()>& run) {
+void addRunCommand(CommandLine& cli) {
   auto options = std::make_shared<SheetCommandOptions>();
-  CLI::App* command = app.add_subcommand(
-      "run", std::string("The whole job: analyse MESH (default: the bundled sample ") +
-                 kBundledSample + ") and draw its figures, as `sheet` does");
-  command->add_option("MESH", options->sheet.analysis.mesh_path,
-                      std::string("input mesh (default: the bundled ") + kBundledSample + ")");
-  addSheetFlags(*command, options->sheet, options->out_dir);
-  command->callback([options, &run] {
-    run = [options] {
-      SheetCommandOptions o = *options;
-      if (o.sheet.analysis.mesh_path.empty())
-        o.sheet.analysis.mesh_path = findBundledSample(kBundledSample).string();
-      return runSheet(o);
-    };
-  });
+  CLI::App* command =
+      cli.addCommand("run",
+                     std::string("The whole job: analyse MESH (default: the bundled sample ") +
+                         kBundledSample + ") and draw its figures, as `sheet` does",
+                     [options] {
+                       SheetCommandOptions o = *options;
+                       if (o.sheet.analysis.mesh_path.empty())
+                         o.sheet.analysis.mesh_path = findBundledSample(kBundledSample).string();
+                       return runSheet(o);
+                     });
+  cli.bind(
+      command, "mesh_path",
+      command->add_option("MESH", options->sheet.analysis.mesh_path,
+                          std::string("input mesh (default: the bundled ") + kBundledSample + ")"));
+  addSheetFlags(cli, command, options->sheet, options->out_dir);
 }
 
 }  // namespace dk

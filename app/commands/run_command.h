@@ -2,10 +2,10 @@
 // bundled sample when no mesh is given.
 #pragma once
 
-#include <CLI/CLI.hpp>
 #include <filesystem>
-#include <functional>
 #include <string>
+
+#include "app/commands/command_line.h"
 
 namespace dk {
 
@@ -17,7 +17,7 @@ inline constexpr const char* kBundledSample = "ycb_006_mustard_bottle.obj";
 /// Throws InputError naming every place looked in when none has it.
 std::filesystem::path findBundledSample(const std::string& name);
 
-/// Registers `run` on `app`; `run` is set to the command's action.
-void addRunCommand(CLI::App& app, std::function<int()>& run);
+/// Registers `run`.
+void addRunCommand(CommandLine& cli);
 
 }  // namespace dk

@@ -7,6 +7,7 @@
 #include "app/files/analysis_files.h"
 #include "app/files/analysis_json.h"
 #include "app/files/contact_pairs_file.h"
+#include "app/files/json_text.h"
 #include "app/files/output_files.h"
 #include "app/files/score_json.h"
 #include "app/pipeline/pair_scores.h"
@@ -29,21 +30,19 @@ int runScore(const ScoreCommandOptions& options) {
   return 0;
 }
 
-void addScoreCommand(CLI::App& app, std::function<int()>& run) {
+void addScoreCommand(CommandLine& cli) {
   auto options = std::make_shared<ScoreCommandOptions>();
-  CLI::App* command = app.add_subcommand(
-      "score", "Score contact pairs from another planner (features, F, epsilon): DIR/score.json");
-  command->add_option("MESH", options->analysis.mesh_path, "input mesh (OBJ, STL, PLY, OFF, ...)")
-      ->required();
+  CLI::App* command = cli.addCommand(
+      "score", "Score contact pairs from another planner (features, F, epsilon): DIR/score.json",
+      [options] { return runScore(*options); });
+  addMeshArgument(cli, command, options->analysis.mesh_path)->required();
   command
       ->add_option("--pairs", options->pairs_path,
                    "contact pairs, input frame: CSV (header px,py,pz,qx,qy,qz) or JSON "
                    "({\"pairs\": [{\"p\": [x,y,z], \"q\": [x,y,z]}]})")
       ->required();
-  command->add_option("-o,--out", options->out_dir,
-                      "output folder (default: dkgrasp-out/<mesh name>)");
-  addAnalysisFlags(*command, options->analysis);
-  command->callback([options, &run] { run = [options] { return runScore(*options); }; });
+  addOutputFolder(command, options->out_dir);
+  addAnalysisFlags(cli, command, options->analysis);
 }
 
 }  // namespace dk

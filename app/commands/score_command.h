@@ -2,11 +2,10 @@
 // planner, written to DIR/score.json.
 #pragma once
 
-#include <CLI/CLI.hpp>
 #include <filesystem>
-#include <functional>
 #include <string>
 
+#include "app/commands/command_line.h"
 #include "app/pipeline/analysis.h"
 
 namespace dk {
@@ -23,7 +22,7 @@ struct ScoreCommandOptions {
 /// Prints its path. Throws UsageError, InputError (mesh or pairs file) or OutputError.
 int runScore(const ScoreCommandOptions& options);
 
-/// Registers `score` on `app`; `run` is set to the command's action.
-void addScoreCommand(CLI::App& app, std::function<int()>& run);
+/// Registers `score`.
+void addScoreCommand(CommandLine& cli);
 
 }  // namespace dk

@@ -9,22 +9,23 @@
 
 namespace dk {
 
-void addSheetFlags(CLI::App& command, SheetOptions& o, std::filesystem::path& out_dir) {
-  command.add_option("-o,--out", out_dir, "output folder (default: dkgrasp-out/<mesh name>)");
-  command
-      .add_option("--size", o.figures.panel_size, "pixels per panel and candidate image, 128..8192")
+void addSheetFlags(CommandLine& cli, CLI::App* command, SheetOptions& o,
+                   std::filesystem::path& out_dir) {
+  addOutputFolder(command, out_dir);
+  cli.option(command, "figures.panel_size", "--size", o.figures.panel_size,
+             "pixels per panel and candidate image, 128..8192")
       ->capture_default_str();
-  command
-      .add_option("--candidates", o.figures.candidates,
-                  "write candidates/rank-NN.png for the top K grasps (0: none)")
+  cli.option(command, "figures.candidates", "--candidates", o.figures.candidates,
+             "write candidates/rank-NN.png for the top K grasps (0: none)")
       ->capture_default_str();
-  command.add_option("--up", o.up_axis, "the object's up axis for the views: x, y, z, -x, -y, -z")
+  cli.option(command, "figures.up_axis", "--up", o.up_axis,
+             "the object's up axis for the views: x, y, z, -x, -y, -z")
       ->capture_default_str();
-  command.add_flag_function(
+  command->add_flag_function(
       "--no-timings", [&o](std::int64_t) { o.figures.timings = false; },
       "leave times out of the sheet header, so that sheet.png is byte-reproducible");
-  command.add_flag("--per-node", o.per_node, "add per-node arrays to analysis.json");
-  addAnalysisFlags(command, o.analysis);
+  command->add_flag("--per-node", o.per_node, "add per-node arrays to analysis.json");
+  addAnalysisFlags(cli, command, o.analysis);
 }
 
 int runSheet(const SheetCommandOptions& command_options) {
@@ -51,18 +52,15 @@ int runSheet(const SheetCommandOptions& command_options) {
   return 0;
 }
 
-void addSheetCommand(CLI::App& app, std::function<int()>& run) {
+void addSheetCommand(CommandLine& cli) {
   auto options = std::make_shared<SheetCommandOptions>();
-  CLI::App* command = app.add_subcommand(
-      "sheet",
-      "Analyse a mesh and draw its figures: DIR/sheet.png, DIR/panels/NN-name.png, "
-      "DIR/candidates/rank-NN.png, DIR/analysis.json and DIR/model.ply");
-  command
-      ->add_option("MESH", options->sheet.analysis.mesh_path,
-                   "input mesh (OBJ, STL, PLY, OFF, ...)")
-      ->required();
-  addSheetFlags(*command, options->sheet, options->out_dir);
-  command->callback([options, &run] { run = [options] { return runSheet(*options); }; });
+  CLI::App* command =
+      cli.addCommand("sheet",
+                     "Analyse a mesh and draw its figures: DIR/sheet.png, DIR/panels/NN-name.png, "
+                     "DIR/candidates/rank-NN.png, DIR/analysis.json and DIR/model.ply",
+                     [options] { return runSheet(*options); });
+  addMeshArgument(cli, command, options->sheet.analysis.mesh_path)->required();
+  addSheetFlags(cli, command, options->sheet, options->out_dir);
 }
 
 }  // namespace dk

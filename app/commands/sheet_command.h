@@ -2,11 +2,10 @@
 // figures (DIR/sheet.png, DIR/panels/NN-name.png, DIR/candidates/rank-NN.png) and analysis.json.
 #pragma once
 
-#include <CLI/CLI.hpp>
 #include <filesystem>
-#include <functional>
 #include <string>
 
+#include "app/commands/command_line.h"
 #include "app/figures/figure_sheet.h"
 #include "app/pipeline/analysis.h"
 
@@ -19,8 +18,9 @@ struct SheetCommandOptions {
 };
 
 /// Registers -o (into `out_dir`), --size, --candidates, --up, --no-timings, --per-node and the
-/// analysis flags.
-void addSheetFlags(CLI::App& command, SheetOptions& options, std::filesystem::path& out_dir);
+/// analysis flags on `command`.
+void addSheetFlags(CommandLine& cli, CLI::App* command, SheetOptions& options,
+                   std::filesystem::path& out_dir);
 
 /// Validates everything, analyses the mesh, draws and encodes every image in memory, and only
 /// then writes DIR/analysis.json, DIR/model.ply and the images (each atomically), so a failure
@@ -28,7 +28,7 @@ void addSheetFlags(CLI::App& command, SheetOptions& options, std::filesystem::pa
 /// OutputError, or std::runtime_error when no GL context can be made.
 int runSheet(const SheetCommandOptions& options);
 
-/// Registers `sheet` on `app`; `run` is set to the command's action.
-void addSheetCommand(CLI::App& app, std::function<int()>& run);
+/// Registers `sheet`.
+void addSheetCommand(CommandLine& cli);
 
 }  // namespace dk

@@ -33,39 +33,40 @@ int runTurntable(const TurntableCommandOptions& options) {
   return 0;
 }
 
-void addTurntableCommand(CLI::App& app, std::function<int()>& run) {
+void addTurntableCommand(CommandLine& cli) {
   auto options = std::make_shared<TurntableCommandOptions>();
   TurntableOptions& t = options->turntable;
-  CLI::App* command = app.add_subcommand(
+  CLI::App* command = cli.addCommand(
       "turntable",
       "Analyse a mesh and orbit the camera once around it: DIR/turntable.mp4 (H.264) and "
-      "DIR/turntable.webp (animated WebP)");
-  command->add_option("MESH", options->analysis.mesh_path, "input mesh (OBJ, STL, PLY, OFF, ...)")
-      ->required();
-  command->add_option("-o,--out", options->out_dir,
-                      "output folder (default: dkgrasp-out/<mesh name>)");
-  command->add_option("--frames", t.frames, "frames per orbit, 4..3600")->capture_default_str();
-  command->add_option("--size", t.size, "frame width and height in pixels, even, 128..4096")
+      "DIR/turntable.webp (animated WebP)",
+      [options] { return runTurntable(*options); });
+  addMeshArgument(cli, command, options->analysis.mesh_path)->required();
+  addOutputFolder(command, options->out_dir);
+  cli.option(command, "turntable.frames", "--frames", t.frames, "frames per orbit, 4..3600")
       ->capture_default_str();
-  command
-      ->add_option("--layers", t.layers,
-                   "what to show, comma-separated: kernels, cc:J (J = 1..10), fit, grasp, safety "
-                   "(default: kernels,grasp)")
+  cli.option(command, "turntable.size", "--size", t.size,
+             "frame width and height in pixels, even, 128..4096")
+      ->capture_default_str();
+  cli.option(command, "turntable.layers", "--layers", t.layers,
+             "what to show, comma-separated: kernels, cc:J (J = 1..10), fit, grasp, safety "
+             "(default: kernels,grasp)")
       ->delimiter(',');
-  command->add_option("--fps", t.fps, "playback rate, 1..120")->capture_default_str();
-  command
-      ->add_option("--elevation", t.elevation_degrees,
-                   "camera height above the horizon in degrees, -80..80")
+  cli.option(command, "turntable.fps", "--fps", t.fps, "playback rate, 1..120")
       ->capture_default_str();
-  command->add_option("--up", t.up_axis, "the object's up axis (the orbit's): x, y, z, -x, -y, -z")
+  cli.option(command, "turntable.elevation_degrees", "--elevation", t.elevation_degrees,
+             "camera height above the horizon in degrees, -80..80")
       ->capture_default_str();
-  command->add_option("--webp-quality", t.webp_quality, "lossy WebP quality, 1..100")
+  cli.option(command, "turntable.up_axis", "--up", t.up_axis,
+             "the object's up axis (the orbit's): x, y, z, -x, -y, -z")
+      ->capture_default_str();
+  cli.option(command, "turntable.webp_quality", "--webp-quality", t.webp_quality,
+             "lossy WebP quality, 1..100")
       ->capture_default_str();
   command->add_flag("--quiet,-q", t.quiet, "no progress line on stderr (none when not a terminal)");
   command->add_flag("--timings", options->timings,
                     "print the time split on stderr: render, read-back, H.264, WebP");
-  addAnalysisFlags(*command, options->analysis);
-  command->callback([options, &run] { run = [options] { return runTurntable(*options); }; });
+  addAnalysisFlags(cli, command, options->analysis);
 }
 
 }  // namespace dk

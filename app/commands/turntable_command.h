@@ -2,10 +2,9 @@
 // the camera's orbit around the object as DIR/turntable.mp4 (H.264) and DIR/turntable.webp.
 #pragma once
 
-#include <CLI/CLI.hpp>
 #include <filesystem>
-#include <functional>
 
+#include "app/commands/command_line.h"
 #include "app/figures/turntable.h"
 #include "app/pipeline/analysis.h"
 
@@ -24,7 +23,7 @@ struct TurntableCommandOptions {
 /// UsageError, InputError, OutputError, or std::runtime_error when no GL context can be made.
 int runTurntable(const TurntableCommandOptions& options);
 
-/// Registers `turntable` on `app`; `run` is set to the command's action.
-void addTurntableCommand(CLI::App& app, std::function<int()>& run);
+/// Registers `turntable`.
+void addTurntableCommand(CommandLine& cli);
 
 }  // namespace dk

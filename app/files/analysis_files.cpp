@@ -3,6 +3,7 @@
 #include <iostream>
 
 #include "app/files/analysis_json.h"
+#include "app/files/json_text.h"
 #include "app/files/model_ply.h"
 #include "app/files/output_files.h"
 

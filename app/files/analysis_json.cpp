@@ -2,13 +2,13 @@
 
 #include <cmath>
 
+#include "app/files/json_text.h"
+
 namespace dk {
 
 namespace {
 
 using nlohmann::json;
-
-json vec3(const Eigen::Vector3d& v) { return json::array({v.x(), v.y(), v.z()}); }
 
 // JSON has no NaN or Inf; a non-finite value would be a bug upstream, so write null and let
 // the checker complain rather than emit an unreadable file.
@@ -151,8 +151,8 @@ json kernelsJson(const Analysis& a) {
                     {"patch", k.patch},
                     {"votes", k.votes},
                     {"amplitude_percent", k.amplitude_percent},
-                    {"normal", vec3(k.normal)},
-                    {"normal_refined", vec3(k.normal_refined)},
+                    {"normal", vec3Json(k.normal)},
+                    {"normal_refined", vec3Json(k.normal_refined)},
                     {"ti_nodes", k.ti_nodes},
                     {"region_nodes", static_cast<int>(k.region.size())}});
   return list;
@@ -166,10 +166,10 @@ json graspJson(const Analysis& a, const Grasp& g, int rank) {
   return {{"rank", rank},
           {"quality", g.quality.quality},
           {"epsilon", epsilon != a.epsilon.end() ? number(epsilon->second) : json(nullptr)},
-          {"p", vec3(a.normalization.toInput(p))},
-          {"q", vec3(a.normalization.toInput(q))},
-          {"normal_p", vec3(f.normals.row(g.p).transpose())},
-          {"normal_q", vec3(f.normals.row(g.q).transpose())},
+          {"p", vec3Json(a.normalization.toInput(p))},
+          {"q", vec3Json(a.normalization.toInput(q))},
+          {"normal_p", vec3Json(f.normals.row(g.p).transpose())},
+          {"normal_q", vec3Json(f.normals.row(g.q).transpose())},
           {"nodes", {g.p, g.q}},
           {"kernels", {f.kernel[g.p], f.kernel[g.q]}},
           {"width", a.normalization.lengthToInput((q - p).norm())},
@@ -191,7 +191,7 @@ json searchJson(const Analysis& a) {
           {"pairs_tested", s.pairs_tested},
           {"cluster_pairs", s.cluster_pairs},
           {"exhaustive", s.exhaustive},
-          {"ms", a.grasps.timings.search_ms},
+          {"ms", a.timings_ms.at("search")},
           {"evaluated_fraction",
            s.pairs_total > 0 ? static_cast<double>(s.pairs_evaluated) / s.pairs_total : 0.0}};
 }
@@ -201,8 +201,8 @@ json perNodeJson(const Analysis& a) {
   json position = json::array(), normal = json::array(), distance = json::array(),
        bridging = json::array(), folded = json::array();
   for (int i = 0; i < m.nodeCount(); ++i) {
-    position.push_back(vec3(a.normalization.toInput(m.positions().row(i).transpose())));
-    normal.push_back(vec3(m.normals.row(i).transpose()));
+    position.push_back(vec3Json(a.normalization.toInput(m.positions().row(i).transpose())));
+    normal.push_back(vec3Json(m.normals.row(i).transpose()));
     distance.push_back(number(a.normalization.lengthToInput(m.fit.node_distance[i])));
     bridging.push_back(m.fit.bridging[i] != 0);
     folded.push_back(m.fit.folded[i] != 0);
@@ -233,7 +233,7 @@ nlohmann::json analysisToJson(const Analysis& a, bool per_node) {
   json j;
   j["schema"] = "dkgrasp.analysis/1";
   j["input"] = inputJson(a);
-  j["normalization"] = {{"centroid", vec3(a.normalization.centroid)},
+  j["normalization"] = {{"centroid", vec3Json(a.normalization.centroid)},
                         {"scale", a.normalization.scale}};
   j["model"] = modelJson(a);
   j["parameters"] = parametersToJson(a);
@@ -250,7 +250,5 @@ nlohmann::json analysisToJson(const Analysis& a, bool per_node) {
   j["timings_ms"] = timings;
   return j;
 }
-
-std::string dumpJson(const nlohmann::json& json) { return json.dump(2) + "\n"; }
 
 }  // namespace dk

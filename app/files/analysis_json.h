@@ -17,7 +17,4 @@ nlohmann::json parametersToJson(const Analysis& analysis);
 /// {"features": {tau, ...}, "factors": {F_tau, ...}} of one pair, as in analysis.json.
 nlohmann::json pairQualityToJson(const PairQuality& quality);
 
-/// Serialises with a fixed layout (2-space indent, trailing newline).
-std::string dumpJson(const nlohmann::json& json);
-
 }  // namespace dk

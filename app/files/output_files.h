@@ -2,10 +2,17 @@
 #pragma once
 
 #include <filesystem>
+#include <stdexcept>
 #include <string>
 #include <string_view>
 
 namespace dk {
+
+/// An output file or folder that cannot be written (permissions, disk full).
+class OutputError : public std::runtime_error {
+ public:
+  explicit OutputError(const std::string& message) : std::runtime_error(message) {}
+};
 
 /// Writes `bytes` to `<path>.tmp-<pid>` in the same directory, then renames it onto `path`
 /// (atomic on POSIX). Throws OutputError naming the file when it cannot.

@@ -1,16 +1,11 @@
 #include "app/files/score_json.h"
 
 #include "app/files/analysis_json.h"
+#include "app/files/json_text.h"
 
 namespace dk {
 
-namespace {
-
 using nlohmann::json;
-
-json vec3(const Eigen::Vector3d& v) { return json::array({v.x(), v.y(), v.z()}); }
-
-}  // namespace
 
 json scoresToJson(const Analysis& a, const std::string& pairs_path,
                   const std::vector<PairScore>& scores) {
@@ -18,8 +13,8 @@ json scoresToJson(const Analysis& a, const std::string& pairs_path,
   for (const PairScore& s : scores) {
     json quality = pairQualityToJson(s.quality);
     list.push_back({{"line", s.pair.line},
-                    {"p", vec3(s.pair.p)},
-                    {"q", vec3(s.pair.q)},
+                    {"p", vec3Json(s.pair.p)},
+                    {"q", vec3Json(s.pair.q)},
                     {"nodes", {s.node_p, s.node_q}},
                     {"node_distance",
                      {a.normalization.lengthToInput(s.node_distance_p),
@@ -27,15 +22,15 @@ json scoresToJson(const Analysis& a, const std::string& pairs_path,
                     {"quality", s.quality.quality},
                     {"features", std::move(quality["features"])},
                     {"factors", std::move(quality["factors"])},
-                    {"contact_p", vec3(a.normalization.toInput(s.contact_p.point))},
-                    {"contact_q", vec3(a.normalization.toInput(s.contact_q.point))},
+                    {"contact_p", vec3Json(a.normalization.toInput(s.contact_p.point))},
+                    {"contact_q", vec3Json(a.normalization.toInput(s.contact_q.point))},
                     {"epsilon", s.epsilon}});
   }
   json j;
   j["schema"] = "dkgrasp.score/1";
   j["mesh"] = a.mesh_path;
   j["pairs_file"] = pairs_path;
-  j["normalization"] = {{"centroid", vec3(a.normalization.centroid)},
+  j["normalization"] = {{"centroid", vec3Json(a.normalization.centroid)},
                         {"scale", a.normalization.scale}};
   j["parameters"] = parametersToJson(a);
   j["warnings"] = a.warnings;

@@ -1,22 +1,39 @@
 #include "app/pipeline/analysis.h"
 
 #include <algorithm>
-#include <chrono>
-#include <cstdio>
+#include <string>
+#include <utility>
 
-#include "core/mesh/surface_query.h"
+#include "core/model/cone_curvature.h"
+#include "core/model/model_fit.h"
+#include "core/model/node_normals.h"
 #include "core/util/errors.h"
 #include "core/util/number_text.h"
+#include "core/util/stopwatch.h"
 
 namespace dk {
 
 namespace {
 
-using Clock = std::chrono::steady_clock;
+// Runs the stages: each call times one, records it in timings_ms and tells the observer.
+class Stages {
+ public:
+  Stages(std::map<std::string, double>& timings_ms, const StageObserver& observer)
+      : timings_ms_(timings_ms), observer_(observer) {}
 
-double msSince(Clock::time_point start) {
-  return std::chrono::duration<double, std::milli>(Clock::now() - start).count();
-}
+  template <typename Stage>
+  auto operator()(const char* name, Stage&& stage) {
+    const Stopwatch clock;
+    auto result = stage();
+    timings_ms_[name] = clock.ms();
+    if (observer_) observer_(name);
+    return result;
+  }
+
+ private:
+  std::map<std::string, double>& timings_ms_;
+  const StageObserver& observer_;
+};
 
 // Fit problems are warnings, never silent: the figures and the JSON show them too.
 void addFitWarnings(const FitQuality& q, int nodes, std::vector<std::string>& warnings) {
@@ -33,11 +50,18 @@ void addFitWarnings(const FitQuality& q, int nodes, std::vector<std::string>& wa
                        " (unit frame) from the model: thin parts may be truncated");
 }
 
-// ε of the output grasps only, on the input mesh in the unit frame (O = the origin, R_max its
-// farthest vertex, 1 up to rounding). Each pair takes ~0.3 ms, so the few dozen output
-// grasps cost milliseconds; the search never sees ε.
-void addEpsilons(const SurfaceQuery& surface, Analysis& a) {
-  a.wrench_frame = wrenchFrame(a.mesh_unit, Eigen::Vector3d::Zero());
+// The gripper's lengths arrive in input units; F and the search work in the unit frame.
+GraspOptions inUnitFrame(const GraspOptions& options, double scale) {
+  GraspOptions g = options;
+  g.search.max_width = options.search.max_width * scale;
+  g.gripper.width = options.gripper.width * scale;
+  g.gripper.depth = options.gripper.depth * scale;
+  return g;
+}
+
+// ε of the output grasps only, on the input mesh in the unit frame. Each pair takes ~0.3 ms,
+// so the few dozen output grasps cost milliseconds; the search never sees ε.
+std::map<std::pair<int, int>, double> outputEpsilons(const Analysis& a) {
   std::vector<std::pair<int, int>> pairs;
   for (const Grasp& g : a.grasps.search.top) pairs.emplace_back(g.p, g.q);
   for (const KernelPairGrasps& kp : a.grasps.search.kernel_pairs)
@@ -48,80 +72,86 @@ void addEpsilons(const SurfaceQuery& surface, Analysis& a) {
   const Points& x = a.grasps.field.positions;
 #pragma omp parallel for schedule(dynamic)
   for (size_t i = 0; i < pairs.size(); ++i)
-    epsilon[i] = pairEpsilon(surface, a.wrench_frame, x.row(pairs[i].first).transpose(),
+    epsilon[i] = pairEpsilon(*a.surface_unit, a.wrench_frame, x.row(pairs[i].first).transpose(),
                              x.row(pairs[i].second).transpose(), a.epsilon_options);
-  for (size_t i = 0; i < pairs.size(); ++i) a.epsilon[pairs[i]] = epsilon[i];
+  std::map<std::pair<int, int>, double> by_pair;
+  for (size_t i = 0; i < pairs.size(); ++i) by_pair[pairs[i]] = epsilon[i];
+  return by_pair;
+}
+
+// `options` in input units: the default opening (1e300) means none was set.
+std::string emptyGraspListWarning(const GraspOptions& options) {
+  const bool gripper = options.gripper.width > 0 || options.search.max_width < 1e300;
+  return gripper ? "no force-closure pair between two kernels that the gripper "
+                   "can reach: the grasp list is empty"
+                 : "no force-closure pair between two kernels: the grasp list is empty";
 }
 
 }  // namespace
 
 void validate(const AnalysisOptions& o) {
-  if (o.mesh_path.empty()) throw UsageError("no mesh given");
-  if (o.load.max_triangles < 1) throw UsageError("--max-triangles must be positive");
+  if (o.mesh_path.empty()) throw OptionError("mesh_path", "is empty: no mesh given");
+  validate(o.load);
   validate(o.model);
   validate(o.grasp);
   validate(o.epsilon);
 }
 
-Analysis analyze(const AnalysisOptions& options) {
+Analysis analyze(const AnalysisOptions& options, const StageObserver& observer) {
   validate(options);
-  const auto start = Clock::now();
+  const Stopwatch total;
   Analysis a;
   a.mesh_path = options.mesh_path;
+  Stages stage(a.timings_ms, observer);
 
-  auto stage = Clock::now();
-  LoadedMesh loaded = loadMesh(options.mesh_path, options.load);
+  LoadedMesh loaded = stage("load", [&] { return loadMesh(options.mesh_path, options.load); });
+  a.warnings = loaded.warnings();
   a.load = std::move(loaded.report);
   a.mesh_input = std::move(loaded.mesh);
-  a.warnings = a.load.warnings;
-  a.orientation = repairOrientation(a.mesh_input);
-  a.topology = analyzeTopology(a.mesh_input);
-  for (const std::string& w : topologyWarnings(a.topology)) a.warnings.push_back(w);
-  if (a.orientation.faces_flipped > 0)
-    a.warnings.push_back("orientation: " + std::to_string(a.orientation.faces_flipped) +
-                         " faces flipped to agree with their neighbours");
-  if (!a.orientation.consistent)
-    a.warnings.push_back("orientation: no consistent orientation exists; normals may be wrong");
-  a.timings_ms["load"] = msSince(stage);
-
-  stage = Clock::now();
-  a.normalization = computeNormalization(a.mesh_input, a.topology.watertight);
+  a.topology = loaded.topology;
+  a.orientation = loaded.orientation;
+  a.normalization =
+      stage("normalize", [&] { return computeNormalization(a.mesh_input, a.topology.watertight); });
   a.mesh_unit = normalized(a.mesh_input, a.normalization);
-  a.timings_ms["normalize"] = msSince(stage);
+  a.surface_unit =
+      stage("surface_index", [&] { return std::make_shared<const SurfaceQuery>(a.mesh_unit); });
+  const SurfaceQuery& surface = *a.surface_unit;
 
-  stage = Clock::now();
-  const SurfaceQuery surface(a.mesh_unit);
-  MwsTimings t;
-  const bool genus_zero = a.topology.watertight && a.topology.components == 1 && a.topology.genus &&
-                          *a.topology.genus == 0;
-  a.model = buildMwsModel(surface, options.model, genus_zero, &t);
-  a.timings_ms["implosion"] = msSince(stage) - t.wave_fronts_ms - t.cone_curvature_ms;
-  a.timings_ms["wave_fronts"] = t.wave_fronts_ms;
-  a.timings_ms["cone_curvature"] = t.cone_curvature_ms;
-  addFitWarnings(a.model.fit.quality, a.model.nodeCount(), a.warnings);
+  // The MWS model (spec §2-§5, §7).
+  std::vector<TessellatedSphere> levels =
+      stage("sphere", [&] { return buildTessellatedSphereHierarchy(options.model.level); });
+  MwsModel& m = a.model;
+  m = stage("implosion",
+            [&] { return fitModel(std::move(levels), surface, a.topology, options.model); });
+  addFitWarnings(m.fit.quality, m.nodeCount(), a.warnings);
+  m.normals = stage("normals", [&] { return nodeNormals(m.sphere.neighbors, m.positions()); });
+  m.wave_fronts = stage(
+      "wave_fronts", [&] { return WaveFronts(m.sphere.neighbors, options.model.max_cone_order); });
+  m.cone_curvature = stage("cone_curvature", [&] {
+    return coneCurvature(m.wave_fronts, m.positions(), m.normals, options.model.max_cone_order);
+  });
 
-  // Gripper lengths arrive in input units; F and the search work in the unit frame.
-  a.grasp_options = options.grasp;
-  a.grasp_options.search.max_width = options.grasp.search.max_width * a.normalization.scale;
-  a.grasp_options.gripper.width = options.grasp.gripper.width * a.normalization.scale;
-  a.grasp_options.gripper.depth = options.grasp.gripper.depth * a.normalization.scale;
-  a.grasps = synthesizeGrasps(a.model, surface, a.grasp_options);
-  a.timings_ms["kernels"] = a.grasps.timings.kernels_ms;
-  a.timings_ms["safety"] = a.grasps.timings.safety_ms;
-  a.timings_ms["search"] = a.grasps.timings.search_ms;
-  stage = Clock::now();
+  // The grasps (spec §6, §8, §9).
+  a.grasp_options = inUnitFrame(options.grasp, a.normalization.scale);
+  const GraspOptions& g = a.grasp_options;
+  GraspSynthesis& s = a.grasps;
+  s.snr = stage("kernels", [&] { return computeDirectionKernels(m.sphere, m.normals, g.kernels); });
+  s.safety = stage("safety", [&] {
+    return computeSafetyDistances(m.sphere.neighbors, m.positions(), s.snr.node_kernel);
+  });
+  s.field = stage("features", [&] { return graspField(m, s.snr, s.safety); });
+  const GripperClearance clearance(surface, g.gripper);
+  s.search = stage("search", [&] {
+    return searchGrasps(s.field, g.quality, g.search, gripperFilter(clearance, g.gripper, s.field));
+  });
+  if (s.search.top.empty()) a.warnings.push_back(emptyGraspListWarning(options.grasp));
+
+  // Ferrari–Canny ε of the output grasps, on S (docs/grasp-quality.md).
   a.epsilon_options = options.epsilon;
-  addEpsilons(surface, a);
-  a.timings_ms["epsilon"] = msSince(stage);
-  if (a.grasps.search.top.empty()) {
-    const bool gripper = options.grasp.gripper.width > 0 || options.grasp.search.max_width < 1e300;
-    a.warnings.push_back(
-        gripper ? "no force-closure pair between two kernels that the gripper "
-                  "can reach: the grasp list is empty"
-                : "no force-closure pair between two kernels: the grasp list is empty");
-  }
+  a.wrench_frame = wrenchFrame(a.mesh_unit, Eigen::Vector3d::Zero());
+  a.epsilon = stage("epsilon", [&] { return outputEpsilons(a); });
 
-  a.timings_ms["total"] = msSince(start);
+  a.timings_ms["total"] = total.ms();
   return a;
 }
 

@@ -1,7 +1,11 @@
-// The analysis pipeline: load → validate → normalise → MWS model (→ kernels → grasps).
+// The analysis of one object, stage by stage (analysis.cpp lists them in order): load (read,
+// clean, orient, topology) → normalise → surface index → TI → implosion → normals → wave-fronts
+// → cone curvature → kernels → safety distances → features → search → ε.
 #pragma once
 
+#include <functional>
 #include <map>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -38,6 +42,9 @@ struct Analysis {
   TriangleMesh mesh_input;            ///< cleaned and consistently oriented, input frame
   Normalization normalization;        ///< p_unit = (p_input - centroid) * scale
   TriangleMesh mesh_unit;             ///< the same mesh in the unit frame
+  /// Closest-point and ray queries on mesh_unit (its BVH), built once and shared by every
+  /// stage that asks S (the fit, the gripper check, ε, `score`, `eval`).
+  std::shared_ptr<const SurfaceQuery> surface_unit;
   MwsModel model;                     ///< TR
   GraspOptions grasp_options;         ///< as used: lengths in the unit frame
   GraspSynthesis grasps;              ///< kernels, safety distances, ranked pairs
@@ -46,14 +53,18 @@ struct Analysis {
   /// Ferrari–Canny ε of every output grasp (strategy 1 and 2) on the input surface, by its
   /// nodes (p, q), p < q. Only these pairs: ε is never part of the search.
   std::map<std::pair<int, int>, double> epsilon;
-  std::map<std::string, double> timings_ms;  ///< load, normalize, implosion, ..., total
+  std::map<std::string, double> timings_ms;  ///< each stage's wall time by name, and "total"
 };
 
-/// Throws UsageError naming the first option out of range.
+/// Called after each stage of the analysis with the stage's name (as in timings_ms), e.g. to
+/// measure memory stage by stage (tools/stage_memory.cpp).
+using StageObserver = std::function<void(const std::string& stage)>;
+
+/// Throws OptionError naming the first option out of range (its path in AnalysisOptions).
 void validate(const AnalysisOptions& options);
 
-/// Runs the pipeline. Throws InputError for a file that cannot be used, UsageError for bad
+/// Runs the pipeline. Throws InputError for a file that cannot be used, OptionError for bad
 /// options. Writes nothing.
-Analysis analyze(const AnalysisOptions& options);
+Analysis analyze(const AnalysisOptions& options, const StageObserver& observer = nullptr);
 
 }  // namespace dk

@@ -4,6 +4,7 @@
 #include <set>
 
 #include "core/grasp/gripper_clearance.h"
+#include "core/mesh/nearest_point.h"
 #include "core/mesh/surface_query.h"
 #include "core/util/errors.h"
 #include "core/util/number_text.h"
@@ -16,33 +17,22 @@ namespace {
 // frame or units: warn.
 constexpr double kFarFromSurface = 0.02;
 
-int nearestNode(const Points& positions, const Eigen::Vector3d& p_unit) {
-  int best = 0;
-  double best_d2 = (positions.row(0).transpose() - p_unit).squaredNorm();
-  for (int i = 1; i < positions.rows(); ++i) {
-    const double d2 = (positions.row(i).transpose() - p_unit).squaredNorm();
-    if (d2 < best_d2) {
-      best_d2 = d2;
-      best = i;
-    }
-  }
-  return best;
-}
-
 }  // namespace
 
 void validate(const EvalOptions& o) {
   // validate(AnalysisOptions) without its mesh, which each object sets later.
-  if (o.analysis.load.max_triangles < 1) throw UsageError("--max-triangles must be positive");
+  validate(o.analysis.load);
   validate(o.analysis.model);
   validate(o.analysis.grasp);
-  if (!(o.topK() >= 1 && o.topK() <= 1000)) throw UsageError("--top must be in [1, 1000]");
+  validate(o.analysis.epsilon);
+  if (!(o.topK() >= 1 && o.topK() <= 1000))
+    throw OptionError("grasp.search.top_k", "must be in [1, 1000]");
   if (!(o.match.wave_front_order >= 0 && o.match.wave_front_order <= 10))
-    throw UsageError("--match-order must be in [0, 10]");
+    throw OptionError("eval.match.wave_front_order", "must be in [0, 10]");
   if (!(o.grid_max >= 0.0 && o.grid_max <= 100.0))
-    throw UsageError("--grid-max must be in [0, 100]");
+    throw OptionError("eval.grid_max", "must be in [0, 100]");
   if (!(o.grid_step > 0.0) || o.grid_max / o.grid_step > 1000.0)
-    throw UsageError("--grid-step must be positive and give at most 1001 values");
+    throw OptionError("eval.grid_step", "must be positive and give at most 1001 values");
 }
 
 EvaluatedObject evaluateObject(const EvalObject& object, const EvalOptions& options) {
@@ -61,7 +51,7 @@ EvaluatedObject evaluateObject(const EvalObject& object, const EvalOptions& opti
   e.nodes_input.resize(field.positions.rows(), 3);
   for (int i = 0; i < field.positions.rows(); ++i)
     e.nodes_input.row(i) = a.normalization.toInput(field.positions.row(i).transpose()).transpose();
-  const SurfaceQuery surface(a.mesh_unit);
+  const SurfaceQuery& surface = *a.surface_unit;
   std::vector<NodePair> truth_nodes;
   for (size_t t = 0; t < object.truth.size(); ++t) {
     TruthOnModel m;
@@ -69,7 +59,7 @@ EvaluatedObject evaluateObject(const EvalObject& object, const EvalOptions& opti
     int end = 0;
     for (const Eigen::Vector3d& p_input : {m.points.p, m.points.q}) {
       const Eigen::Vector3d p_unit = a.normalization.toUnit(p_input);
-      const int node = nearestNode(field.positions, p_unit);
+      const int node = nearestPoint(field.positions, p_unit);
       (end == 0 ? m.nodes.p : m.nodes.q) = node;
       m.kernels[end] = field.kernel[node];
       m.node_distance[end] =

@@ -85,7 +85,7 @@ Shard parseShard(const std::string& text) {
   Shard shard;
   if (slash == std::string::npos || !number(text.substr(0, slash), shard.index) ||
       !number(text.substr(slash + 1), shard.count) || shard.count < 1 || shard.index >= shard.count)
-    throw UsageError("--shard: expected i/N with 0 <= i < N, got '" + text + "'");
+    throw OptionError("batch.shard", ": expected i/N with 0 <= i < N, got '" + text + "'");
   return shard;
 }
 

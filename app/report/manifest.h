@@ -25,7 +25,7 @@ struct Shard {
   int count = 1;  ///< N >= 1
 };
 
-/// Parses "i/N" with 0 <= i < N. Throws UsageError naming --shard otherwise.
+/// Parses "i/N" with 0 <= i < N. Throws OptionError (field "batch.shard") otherwise.
 Shard parseShard(const std::string& text);
 
 /// The positions (0-based, ascending) of the entries among `total` that `shard` takes.

@@ -20,7 +20,7 @@ TurntableOptions turntableOptions(const ObjectTurntableOptions& o, const std::st
 }  // namespace
 
 void validate(const ObjectTurntableOptions& o) {
-  if (o.frames < 0) throw UsageError("--turntable-frames must be >= 0 (0: no turntable)");
+  if (o.frames < 0) throw OptionError("turntable.frames", "must be >= 0 (0: no turntable)");
   if (o.frames == 0) return;
   try {
     validate(turntableOptions(o, "z"));

@@ -85,19 +85,19 @@ void runObjects(const std::vector<ObjectJob>& jobs, const ReportRunOptions& opti
   }
 }
 
-int finish(const std::vector<ObjectSummary>& objects, const fs::path& page_dir,
-           const std::string& html_name, const std::string& markdown_name) {
+bool finish(const std::vector<ObjectSummary>& objects, const fs::path& page_dir,
+            const std::string& html_name, const std::string& markdown_name) {
   writeReportPages(objects, page_dir, html_name, markdown_name);
   std::cout << (page_dir / html_name).string() << "\n";
   const bool failed = std::any_of(objects.begin(), objects.end(),
                                   [](const ObjectSummary& o) { return !o.status.ok; });
-  return failed ? kExitPartial : kExitOk;
+  return !failed;
 }
 
 }  // namespace
 
-int runReport(const std::vector<std::string>& mesh_paths, const std::vector<size_t>& positions,
-              const ReportRunOptions& options) {
+bool runReport(const std::vector<std::string>& mesh_paths, const std::vector<size_t>& positions,
+               const ReportRunOptions& options) {
   const std::vector<std::string> names = objectFolderNames(mesh_paths);
   ensureDirectory(options.out_dir);
   std::vector<ObjectJob> share, to_run;
@@ -127,7 +127,7 @@ int runReport(const std::vector<std::string>& mesh_paths, const std::vector<size
   return finish(objects, options.out_dir, options.html_name, options.markdown_name);
 }
 
-int mergeReports(const std::vector<fs::path>& dirs, const fs::path& out_dir) {
+bool mergeReports(const std::vector<fs::path>& dirs, const fs::path& out_dir) {
   std::vector<ObjectSummary> objects;
   for (const fs::path& dir : dirs) {
     std::error_code error;

@@ -23,16 +23,16 @@ struct ReportRunOptions {
 /// Runs the objects at `positions` of `mesh_paths` (folder names are given over the whole
 /// list, so that every shard names an object alike), writes DIR/<html_name> and
 /// DIR/<markdown_name> for those objects, prints the index page's path on stdout, one line per
-/// failed object and a summary on stderr. Returns 0, or kExitPartial when an object failed.
+/// failed object and a summary on stderr. Returns false when an object failed.
 /// Throws OutputError when DIR or a page cannot be written.
-int runReport(const std::vector<std::string>& mesh_paths, const std::vector<size_t>& positions,
-              const ReportRunOptions& options);
+bool runReport(const std::vector<std::string>& mesh_paths, const std::vector<size_t>& positions,
+               const ReportRunOptions& options);
 
 /// Writes the pages of every object folder found in `dirs` into OUT (links relative to OUT),
 /// objects in byte order of folder names (then in the order of `dirs`). Prints the index
-/// page's path. Returns 0, or kExitPartial when a listed object failed. Throws InputError for
+/// page's path. Returns false when a listed object failed. Throws InputError for
 /// a DIR that is not a folder, OutputError when OUT cannot be written.
-int mergeReports(const std::vector<std::filesystem::path>& dirs,
-                 const std::filesystem::path& out_dir);
+bool mergeReports(const std::vector<std::filesystem::path>& dirs,
+                  const std::filesystem::path& out_dir);
 
 }  // namespace dk

@@ -1,4 +1,6 @@
-// Grasp synthesis on an MWS model: kernels → safety distances → features → ranked search.
+// Grasp synthesis on an MWS model (spec §6-§9): its options, the per-node field that F reads,
+// and the results of its stages (kernels, safety distances, the ranked search), which the
+// pipeline (app/pipeline/analysis.cpp) runs one by one.
 #pragma once
 
 #include "core/grasp/grasp_search.h"
@@ -17,26 +19,26 @@ struct GraspOptions {
   GripperGeometry gripper;  ///< finger boxes (unit frame); width 0: not checked
 };
 
-/// Wall-clock time of each stage, milliseconds.
-struct GraspTimings {
-  double kernels_ms = 0, safety_ms = 0, search_ms = 0;
-};
+/// Checks GraspOptions; throws OptionError naming the first bad field ("grasp.quality.mu").
+void validate(const GraspOptions& options);
 
 /// What the synthesis found, unit frame.
 struct GraspSynthesis {
-  SimplifiedNormalRepresentation snr;
-  SafetyDistances safety;
-  GraspField field;
-  SearchResult search;
-  GraspTimings timings;
+  SimplifiedNormalRepresentation snr;  ///< votes, kernels and each node's kernel label
+  SafetyDistances safety;              ///< ρ of every node
+  GraspField field;                    ///< what F reads of every node
+  SearchResult search;                 ///< both strategies' ranked pairs
 };
 
-/// Runs the synthesis on `model`; `surface_unit` (the object in the unit frame) is needed only
-/// for the gripper check. Bridging nodes are never contacts.
-GraspSynthesis synthesizeGrasps(const MwsModel& model, const SurfaceQuery& surface_unit,
-                                const GraspOptions& options);
+/// The per-node inputs of F: TR's positions and normals, kernel labels, CC_2 and CC_3, ρ, and
+/// which nodes may be contacts (bridging nodes and nodes outside every kernel may not).
+GraspField graspField(const MwsModel& model, const SimplifiedNormalRepresentation& snr,
+                      const SafetyDistances& safety);
 
-/// Checks GraspOptions; throws UsageError naming the first bad field.
-void validate(const GraspOptions& options);
+/// The search's filter for `gripper` on the field's nodes: a pair passes when some approach
+/// leaves both fingers free (GripperClearance). Empty when the gripper is not checked
+/// (width 0). `clearance` must outlive the filter.
+PairFilter gripperFilter(const GripperClearance& clearance, const GripperGeometry& gripper,
+                         const GraspField& field);
 
 }  // namespace dk

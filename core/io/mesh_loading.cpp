@@ -26,6 +26,7 @@
 #include "core/io/obj_reader.h"
 #include "core/mesh/mesh_repair.h"
 #include "core/util/errors.h"
+#include "core/util/number_text.h"
 
 namespace dk {
 namespace {
@@ -67,19 +68,6 @@ std::string oneLine(std::string reason, const std::string& path) {
   while (!line.empty() && (line.back() == ' ' || line.back() == '.')) line.pop_back();
   if (line.size() > kMaxReasonLength) line = line.substr(0, kMaxReasonLength - 3) + "...";
   return line.empty() ? "unknown reason" : line;
-}
-
-void validateOptions(const LoadOptions& options) {
-  if (!(options.weld_tolerance >= 0.0 && options.weld_tolerance <= 0.1)) {
-    throw UsageError(
-        "weld tolerance must lie in [0, 0.1] (relative to the bounding-box "
-        "diagonal), got " +
-        std::to_string(options.weld_tolerance));
-  }
-  if (options.max_triangles <= 0 || options.max_triangles > INT_MAX) {
-    throw UsageError("max_triangles must lie in [1, " + std::to_string(INT_MAX) + "], got " +
-                     std::to_string(options.max_triangles));
-  }
 }
 
 // assimp reports a missing or unreadable file as a parse failure; say what is really wrong.
@@ -250,8 +238,29 @@ std::pair<TriangleMesh, SceneCounts> readWithAssimp(const std::string& path,
 
 }  // namespace
 
+std::vector<std::string> LoadedMesh::warnings() const {
+  std::vector<std::string> all = report.warnings;
+  for (const std::string& w : topologyWarnings(topology)) all.push_back(w);
+  if (orientation.faces_flipped > 0)
+    all.push_back("orientation: " + std::to_string(orientation.faces_flipped) +
+                  " faces flipped to agree with their neighbours");
+  if (!orientation.consistent)
+    all.push_back("orientation: no consistent orientation exists; normals may be wrong");
+  return all;
+}
+
+void validate(const LoadOptions& options) {
+  if (!(options.weld_tolerance >= 0.0 && options.weld_tolerance <= 0.1))
+    throw OptionError("load.weld_tolerance",
+                      "must lie in [0, 0.1] (relative to the bounding-box diagonal), got " +
+                          exactDigits(options.weld_tolerance));
+  if (options.max_triangles <= 0 || options.max_triangles > INT_MAX)
+    throw OptionError("load.max_triangles", "must lie in [1, " + std::to_string(INT_MAX) +
+                                                "], got " + std::to_string(options.max_triangles));
+}
+
 LoadedMesh readMeshFile(const std::string& path, const LoadOptions& options) {
-  validateOptions(options);
+  validate(options);
   const std::uintmax_t size = checkReadable(path);
 
   LoadedMesh loaded;
@@ -401,6 +410,11 @@ LoadedMesh loadMesh(const std::string& path, const LoadOptions& options) {
   }
   report.notes.push_back("result: " + plural(mesh.vertexCount(), "vertex", "vertices") + ", " +
                          plural(mesh.triangleCount(), "triangle", "triangles"));
+
+  // Consistent orientation first: the topology, the normalisation and every later stage read
+  // the repaired winding.
+  loaded.orientation = repairOrientation(mesh);
+  loaded.topology = analyzeTopology(mesh);
   return loaded;
 }
 

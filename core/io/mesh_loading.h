@@ -5,6 +5,7 @@
 #include <string>
 #include <vector>
 
+#include "core/mesh/mesh_topology.h"
 #include "core/mesh/triangle_mesh.h"
 
 namespace dk {
@@ -37,16 +38,29 @@ struct LoadReport {
   std::vector<std::string> notes;     ///< what was done, human readable
 };
 
-/// A loaded mesh (input frame and units) with the report of its loading.
+/// Throws OptionError naming the first field out of range ("load.max_triangles").
+void validate(const LoadOptions& options);
+
+/// A loaded mesh (input frame and units) with the report of its loading, its orientation repair
+/// and its topology.
 struct LoadedMesh {
-  TriangleMesh mesh;  ///< welded, cleaned triangles in the file's own frame and units
-  LoadReport report;  ///< what was found and done
+  /// Welded, cleaned triangles in the file's own frame and units, consistently oriented
+  /// (outward where the surface is closed) after loadMesh; as read after readMeshFile.
+  TriangleMesh mesh;
+  LoadReport report;              ///< what was found and done in the file
+  OrientationRepair orientation;  ///< what the orientation repair changed (loadMesh only)
+  MeshTopology topology;          ///< of the repaired mesh (loadMesh only)
+
+  /// The report's warnings, then the topology's (open, non-manifold, several components, genus)
+  /// and the orientation repair's: every warning about the input.
+  std::vector<std::string> warnings() const;
 };
 
 /// Reads `path`, merges every mesh of its scene (node transforms applied), triangulates, drops
-/// points and lines, then welds and cleans it (cleanMesh). Throws InputError naming the file
-/// when it is missing, unreadable, empty, not a mesh, holds NaN/Inf or zero extent, has no
-/// triangle left, or more than options.max_triangles; UsageError for invalid options.
+/// points and lines, welds and cleans it (cleanMesh), repairs its orientation and finds its
+/// topology. Throws InputError naming the file when it is
+/// missing, unreadable, empty, not a mesh, holds NaN/Inf or zero extent, has no triangle left,
+/// or more than options.max_triangles; OptionError for invalid options.
 LoadedMesh loadMesh(const std::string& path, const LoadOptions& options = {});
 
 /// The first half of loadMesh: the file's triangles as the reader delivers them (merged,

@@ -22,6 +22,10 @@ struct MeshTopology {
   /// Sum over components of (2 - chi) / 2 with chi = V - E + F; only for closed, manifold,
   /// orientable meshes.
   std::optional<int> genus;
+
+  /// One closed, manifold, outward surface of genus 0: it can be mapped onto the sphere (the
+  /// fit's spherical fallback, spec §3).
+  bool closedGenusZero() const { return watertight && components == 1 && genus && *genus == 0; }
 };
 
 /// Counts components, boundaries, non-manifold elements and orientation conflicts of `mesh`.

@@ -7,7 +7,6 @@
 #include <string>
 #include <vector>
 
-#include "core/mesh/surface_query.h"
 #include "core/model/chart/area_equalization.h"
 #include "core/model/chart/spherical_fit.h"
 #include "core/model/implosion.h"
@@ -29,20 +28,15 @@ struct MwsOptions {
   AreaEqualizationOptions area_equalization;
 };
 
-/// Wall-clock time of each stage, milliseconds.
-struct MwsTimings {
-  double implosion_ms = 0;
-  double wave_fronts_ms = 0;
-  double cone_curvature_ms = 0;
-};
-
-/// One fit buildMwsModel tried, and how good it came out.
+/// One fit fitModel tried, and how good it came out.
 struct FitCandidate {
   std::string method;  ///< a fit_method value
   FitQuality quality;  ///< as ImplosionResult::quality
 };
 
-/// TR and everything the grasp analysis reads from it. Unit frame.
+/// TR and everything the grasp analysis reads from it. Unit frame. fitModel makes it with its
+/// sphere and fit; the pipeline then adds the normals (nodeNormals), wave-fronts and cone
+/// curvature (coneCurvature).
 struct MwsModel {
   TessellatedSphere sphere;  ///< TI (same node indices and graph as TR)
   ImplosionResult fit;       ///< TR node positions, distances, flags and fit quality
@@ -63,13 +57,7 @@ struct MwsModel {
   const Points& positions() const { return fit.positions; }
 };
 
-/// Builds the model of the surface `surface_unit` (a mesh in the unit frame). `genus_zero`:
-/// the surface is closed, manifold, outward and of genus 0, so the spherical fallback applies.
-/// Throws UsageError for parameters out of range.
-MwsModel buildMwsModel(const SurfaceQuery& surface_unit, const MwsOptions& options, bool genus_zero,
-                       MwsTimings* timings = nullptr);
-
-/// Checks MwsOptions; throws UsageError naming the first bad field.
+/// Checks MwsOptions; throws OptionError naming the first bad field ("model.level").
 void validate(const MwsOptions& options);
 
 }  // namespace dk

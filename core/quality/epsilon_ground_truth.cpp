@@ -29,10 +29,12 @@ double pairDistance(const GroundTruthPair& x, const GroundTruthPair& y) {
 }  // namespace
 
 void validate(const GroundTruthOptions& o) {
-  if (!(o.samples >= 2 && o.samples <= 20000)) throw UsageError("--samples must be in [2, 20000]");
-  if (!(o.pairs >= 1 && o.pairs <= 1000)) throw UsageError("--pairs must be in [1, 1000]");
+  if (!(o.samples >= 2 && o.samples <= 20000))
+    throw OptionError("ground_truth.samples", "must be in [2, 20000]");
+  if (!(o.pairs >= 1 && o.pairs <= 1000))
+    throw OptionError("ground_truth.pairs", "must be in [1, 1000]");
   if (!(o.separation >= 0.0 && o.separation <= 2.0))
-    throw UsageError("--separation must be in [0, 2] (unit frame)");
+    throw OptionError("ground_truth.separation", "must be in [0, 2] (unit frame)");
   validate(o.epsilon);
 }
 

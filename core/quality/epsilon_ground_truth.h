@@ -22,7 +22,7 @@ struct GroundTruthOptions {
   EpsilonOptions epsilon;  ///< friction, torsion, cone edges
 };
 
-/// Throws UsageError naming the first bad field.
+/// Throws OptionError naming the first bad field ("ground_truth.samples").
 void validate(const GroundTruthOptions& options);
 
 /// One ground-truth pair (unit frame) and its ε.

@@ -79,9 +79,11 @@ std::optional<double> smallestFacetOffset(const Wrenches& wrenches, const char* 
 }  // namespace
 
 void validate(const EpsilonOptions& o) {
-  if (!(o.mu >= 0.0 && o.mu <= 10.0)) throw UsageError("--epsilon-mu must be in [0, 10]");
-  if (!(o.torsion >= 0.0 && o.torsion <= 10.0)) throw UsageError("--torsion must be in [0, 10]");
-  if (o.cone_edges < 3 || o.cone_edges > 64) throw UsageError("--cone-edges must be in 3..64");
+  if (!(o.mu >= 0.0 && o.mu <= 10.0)) throw OptionError("epsilon.mu", "must be in [0, 10]");
+  if (!(o.torsion >= 0.0 && o.torsion <= 10.0))
+    throw OptionError("epsilon.torsion", "must be in [0, 10]");
+  if (o.cone_edges < 3 || o.cone_edges > 64)
+    throw OptionError("epsilon.cone_edges", "must be in 3..64");
 }
 
 Eigen::Matrix<double, 3, Eigen::Dynamic> frictionConeEdges(const Eigen::Vector3d& n,

@@ -18,7 +18,8 @@ struct EpsilonOptions {
   int cone_edges = 8;  ///< m: edges of the linearised (inscribed polyhedral) friction cone
 };
 
-/// Throws UsageError naming the first field out of range (μ, γ in [0, 10], 3 <= m <= 64).
+/// Throws OptionError naming the first field out of range ("epsilon.mu"; μ, γ in [0, 10],
+/// 3 <= m <= 64).
 void validate(const EpsilonOptions& options);
 
 /// One finger's contact with the object.

@@ -1,20 +1,11 @@
-// The project's exceptions and the exit codes the command line maps them to.
+// The engine's exceptions: input data that cannot be used, and options out of range. The
+// command line (app/commands/cli.cpp) maps them to exit codes and names the flag of a field.
 #pragma once
 
 #include <stdexcept>
 #include <string>
 
 namespace dk {
-
-/// Documented process exit codes (README, docs/cli.md).
-enum ExitCode : int {
-  kExitOk = 0,
-  kExitInternal = 1,  ///< a bug or an unexpected failure (a broken invariant, out of memory)
-  kExitUsage = 2,     ///< bad command line: unknown flag, absurd parameter
-  kExitBadInput = 3,  ///< the input file cannot be used: missing, unreadable, not a mesh, NaN, ...
-  kExitPartial = 4,   ///< batch/report: some objects failed, the others were written
-  kExitOutput = 5,    ///< the output folder or a file in it cannot be written
-};
 
 /// Bad input data: carries the file name so the message names it ("FILE: problem").
 class InputError : public std::runtime_error {
@@ -29,16 +20,31 @@ class InputError : public std::runtime_error {
   std::string problem_;
 };
 
-/// A parameter outside its valid range, found by validation before any work is done.
+/// An option outside its valid range, found by validation before any work is done. `field` is
+/// the option's path in the options of the analysis ("model.level", "grasp.quality.mu",
+/// "epsilon.cone_edges"), `problem` what is wrong with it ("must be in 2..6, got 7"); the
+/// message is the two joined by a space, or directly where the problem starts with ':'.
+class OptionError : public std::runtime_error {
+ public:
+  OptionError(const std::string& field, const std::string& problem)
+      : std::runtime_error(joined(field, problem)), field_(field), problem_(problem) {}
+  const std::string& field() const { return field_; }
+  const std::string& problem() const { return problem_; }
+  /// "NAME problem", or "NAME: ..." for a problem that starts with ':'.
+  static std::string joined(const std::string& name, const std::string& problem) {
+    return problem.rfind(':', 0) == 0 ? name + problem : name + " " + problem;
+  }
+
+ private:
+  std::string field_;
+  std::string problem_;
+};
+
+/// A command line that cannot be run: a flag out of range, a missing or contradictory
+/// argument. Thrown by the command line only; the engine throws OptionError.
 class UsageError : public std::runtime_error {
  public:
   explicit UsageError(const std::string& message) : std::runtime_error(message) {}
-};
-
-/// An output file or folder that cannot be written (permissions, disk full).
-class OutputError : public std::runtime_error {
- public:
-  explicit OutputError(const std::string& message) : std::runtime_error(message) {}
 };
 
 }  // namespace dk

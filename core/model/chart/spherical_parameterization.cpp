@@ -395,16 +395,16 @@ std::string topologyProblem(const TriangleMesh& mesh) {
 
 void checkOptions(const SphericalParameterizationOptions& options) {
   if (options.max_iterations < 0) {
-    throw UsageError("spherical parameterisation: max_iterations must be >= 0");
+    throw OptionError("spherical_parameterization.max_iterations", "must be >= 0");
   }
   if (!(options.time_step > 0.0) || !std::isfinite(options.time_step)) {
-    throw UsageError("spherical parameterisation: time_step must be positive and finite");
+    throw OptionError("spherical_parameterization.time_step", "must be positive and finite");
   }
   if (!(options.sphericity_tolerance >= 0.0) || !std::isfinite(options.sphericity_tolerance)) {
-    throw UsageError("spherical parameterisation: sphericity_tolerance must be >= 0 and finite");
+    throw OptionError("spherical_parameterization.sphericity_tolerance", "must be >= 0 and finite");
   }
   if (options.mobius_iterations < 0) {
-    throw UsageError("spherical parameterisation: mobius_iterations must be >= 0");
+    throw OptionError("spherical_parameterization.mobius_iterations", "must be >= 0");
   }
 }
 

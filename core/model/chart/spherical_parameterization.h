@@ -43,7 +43,7 @@ struct SphericalParameterization {
 
 /// Maps a closed, outward-oriented, genus-0 mesh (unit frame) onto the unit sphere. Throws
 /// std::invalid_argument for a mesh without vertices or triangles, an index out of range or a
-/// non-finite coordinate, UsageError for invalid options; a mesh the method cannot handle
+/// non-finite coordinate, OptionError for invalid options; a mesh the method cannot handle
 /// (open, non-manifold, genus > 0, inward, flow failure) gives valid = false with the reason.
 SphericalParameterization parameterizeOnSphere(
     const TriangleMesh& mesh_unit, const SphericalParameterizationOptions& options = {});

@@ -22,6 +22,7 @@
 #include <string>
 #include <vector>
 
+#include "app/commands/exit_codes.h"
 #include "core/io/mesh_loading.h"
 #include "core/mesh/mesh_topology.h"
 #include "core/util/errors.h"

@@ -20,6 +20,7 @@
 #include <tuple>
 #include <vector>
 
+#include "app/commands/exit_codes.h"
 #include "core/util/errors.h"
 #include "tests/app/support/report_test_support.h"
 

@@ -11,6 +11,7 @@
 #include <string>
 #include <vector>
 
+#include "app/commands/exit_codes.h"
 #include "core/util/errors.h"
 #include "tests/app/support/run_binary.h"
 
@@ -106,7 +107,7 @@ TEST_F(CliErrorsTest, ZeroMaxTriangles) {
 
 TEST_F(CliErrorsTest, MaxTrianglesBeyond32Bits) {
   expectUsageError({"analyze", kBox, "-o", dir_.string(), "--max-triangles", "99999999999"},
-                   "max_triangles");
+                   "--max-triangles");
 }
 
 TEST_F(CliErrorsTest, NoCommand) { expectUsageError({}, "subcommand"); }

@@ -14,6 +14,7 @@
 #include <string>
 #include <vector>
 
+#include "app/commands/exit_codes.h"
 #include "app/files/eval_dataset.h"
 #include "app/pipeline/grasp_evaluation.h"
 #include "core/io/mesh_loading.h"

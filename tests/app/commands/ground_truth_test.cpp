@@ -11,6 +11,7 @@
 #include <string>
 #include <vector>
 
+#include "app/commands/exit_codes.h"
 #include "app/files/contact_pairs_file.h"
 #include "core/util/errors.h"
 #include "tests/app/support/run_binary.h"

@@ -15,6 +15,7 @@
 #include <string>
 #include <vector>
 
+#include "app/commands/exit_codes.h"
 #include "app/files/contact_pairs_file.h"
 #include "core/io/mesh_loading.h"
 #include "core/util/errors.h"

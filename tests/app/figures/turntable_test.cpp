@@ -17,6 +17,7 @@
 #include <opencv2/videoio.hpp>
 #include <sstream>
 
+#include "app/commands/exit_codes.h"
 #include "app/figures/turntable_layers.h"
 #include "app/jobs/terminal_progress.h"
 #include "app/pipeline/analysis.h"

@@ -13,6 +13,7 @@
 #include <string>
 #include <vector>
 
+#include "app/commands/exit_codes.h"
 #include "core/util/errors.h"
 #include "tests/app/support/report_test_support.h"
 

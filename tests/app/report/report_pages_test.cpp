@@ -66,7 +66,7 @@ TEST(Shards, ParseAndPartition) {
   EXPECT_EQ(parseShard("3/4").index, 3);
   for (const char* bad : {"4/4", "", "/", "1", "a/b", "-1/2", "1/-2", "1/0", " 1/2", "1/2/3",
                           "9999999999/99999999999"})
-    EXPECT_THROW(parseShard(bad), UsageError) << bad;
+    EXPECT_THROW(parseShard(bad), OptionError) << bad;
   std::multiset<size_t> seen;
   for (int i = 0; i < 4; ++i)
     for (const size_t p : shardPositions(10, Shard{i, 4})) seen.insert(p);

@@ -127,22 +127,26 @@ TEST(GraspSearch, PrunesAtLeastAHundredfoldAtLevelFour) {
 namespace dk {
 namespace {
 
-TEST(GraspOptionsValidation, NamesTheOptionAndPrintsNumbersAsGiven) {
+// The engine names the field, never a flag (the command line maps fields to flags:
+// tests/app/commands/cli_errors_test.cpp), and prints numbers as given.
+TEST(GraspOptionsValidation, NamesTheFieldAndPrintsNumbersAsGiven) {
   GraspOptions o;
   o.search.top_k = -1;
   try {
     validate(o);
-    FAIL() << "--top -1 was accepted";
-  } catch (const UsageError& e) {
-    EXPECT_STREQ(e.what(), "--top must be in [0, 100000], got -1");
+    FAIL() << "top_k -1 was accepted";
+  } catch (const OptionError& e) {
+    EXPECT_EQ(e.field(), "grasp.search.top_k");
+    EXPECT_STREQ(e.what(), "grasp.search.top_k must be in [0, 100000], got -1");
   }
   o = {};
   o.quality.mu = 12.5;
   try {
     validate(o);
-    FAIL() << "--mu 12.5 was accepted";
-  } catch (const UsageError& e) {
-    EXPECT_STREQ(e.what(), "--mu must be in [0, 10], got 12.5");
+    FAIL() << "mu 12.5 was accepted";
+  } catch (const OptionError& e) {
+    EXPECT_EQ(e.field(), "grasp.quality.mu");
+    EXPECT_EQ(e.problem(), "must be in [0, 10], got 12.5");
   }
 }
 

@@ -219,10 +219,10 @@ TEST(MeshLoadingTest, IsDeterministic) {
 TEST(MeshLoadingTest, RejectsInvalidOptions) {
   LoadOptions options;
   options.weld_tolerance = -1.0;
-  EXPECT_THROW(loadMesh(dataPath("box_25mm.stl"), options), UsageError);
+  EXPECT_THROW(loadMesh(dataPath("box_25mm.stl"), options), OptionError);
   options = LoadOptions{};
   options.max_triangles = 0;
-  EXPECT_THROW(loadMesh(dataPath("box_25mm.stl"), options), UsageError);
+  EXPECT_THROW(loadMesh(dataPath("box_25mm.stl"), options), OptionError);
 }
 
 TEST(MeshLoadingTest, HonoursMaxTrianglesAtTheLimit) {

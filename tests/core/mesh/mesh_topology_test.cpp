@@ -200,7 +200,8 @@ TEST(MeshTopologyTest, CountsInconsistentEdgesOncePerEdge) {
 }
 
 TEST(MeshTopologyTest, ShuffledBlobbyIsRepairedConsistentAndOutward) {
-  TriangleMesh mesh = loadMesh(dataPath("blobby_shuffled_orientation.off")).mesh;
+  TriangleMesh mesh = readMeshFile(dataPath("blobby_shuffled_orientation.off")).mesh;
+  cleanMesh(mesh, LoadOptions{}.weld_tolerance);
   const MeshTopology before = analyzeTopology(mesh);
   EXPECT_GT(before.inconsistent_edges, 0);
   EXPECT_EQ(before.boundary_edges, 0);
@@ -215,6 +216,20 @@ TEST(MeshTopologyTest, ShuffledBlobbyIsRepairedConsistentAndOutward) {
   ASSERT_TRUE(after.genus.has_value());
   EXPECT_EQ(*after.genus, 0);
   EXPECT_GT(signedVolume(mesh), 0.0);
+}
+
+// The loader hands on the repaired mesh with its repair and topology (the pipeline reads them).
+TEST(MeshTopologyTest, LoadMeshRepairsTheOrientationAndFindsTheTopology) {
+  const LoadedMesh loaded = loadMesh(dataPath("blobby_shuffled_orientation.off"));
+  EXPECT_GT(loaded.orientation.faces_flipped, 0);
+  EXPECT_TRUE(loaded.orientation.consistent);
+  EXPECT_TRUE(loaded.topology.watertight);
+  EXPECT_TRUE(loaded.topology.closedGenusZero());
+  EXPECT_EQ(analyzeTopology(loaded.mesh).inconsistent_edges, 0);
+  const std::vector<std::string> warnings = loaded.warnings();
+  EXPECT_NE(std::find_if(warnings.begin(), warnings.end(),
+                         [](const std::string& w) { return w.rfind("orientation: ", 0) == 0; }),
+            warnings.end());
 }
 
 TEST(MeshTopologyTest, RepairIsDeterministic) {

@@ -225,13 +225,13 @@ TEST(FerrariCanny, PositiveExactlyForAntipodalPairs) {
 TEST(FerrariCanny, RejectsBadOptions) {
   EpsilonOptions o;
   o.mu = -0.1;
-  EXPECT_THROW(validate(o), UsageError);
+  EXPECT_THROW(validate(o), OptionError);
   o = {};
   o.torsion = std::numeric_limits<double>::infinity();
-  EXPECT_THROW(validate(o), UsageError);
+  EXPECT_THROW(validate(o), OptionError);
   o = {};
   o.cone_edges = 2;
-  EXPECT_THROW(validate(o), UsageError);
+  EXPECT_THROW(validate(o), OptionError);
   EXPECT_NO_THROW(validate(EpsilonOptions{}));
 }
 

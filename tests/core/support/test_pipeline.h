@@ -18,8 +18,9 @@ struct TestObject {
   GraspSynthesis grasps;
 };
 
-/// Normalises `mesh_input` (closed, outward), fits TR at `level` and synthesises grasps.
-TestObject analyzeMesh(const TriangleMesh& mesh_input, int level, const GraspOptions& options = {});
+/// Normalises `mesh_input` (closed, outward), fits TR at `level` (no spherical fallback) and
+/// synthesises grasps with the default options (no gripper check).
+TestObject analyzeMesh(const TriangleMesh& mesh_input, int level);
 
 /// The path of a file in tests/data.
 std::string dataPath(const std::string& name);

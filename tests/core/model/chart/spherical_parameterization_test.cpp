@@ -306,7 +306,7 @@ TEST(SphericalParameterizationTest, BadInputThrows) {
   EXPECT_THROW(parameterizeOnSphere(nan), std::invalid_argument);
   SphericalParameterizationOptions options;
   options.time_step = 0.0;
-  EXPECT_THROW(parameterizeOnSphere(test::makeCube(), options), UsageError);
+  EXPECT_THROW(parameterizeOnSphere(test::makeCube(), options), OptionError);
 }
 
 TEST(SphericalParameterizationTest, AreaDistortionMeasuresUnevenArea) {
