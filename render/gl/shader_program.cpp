@@ -1,6 +1,7 @@
 #include "render/gl/shader_program.h"
 
 #include <algorithm>
+#include <optional>
 #include <stdexcept>
 #include <string>
 #include <utility>
@@ -22,9 +23,14 @@ GLenum stageOf(std::string_view name) {
   throw std::invalid_argument("shader '" + std::string(name) + "' is neither .vert nor .frag");
 }
 
-// The info log of a shader or a program, read with its pair of GL entry points.
+// The info log of a shader or a program whose `status` (compile or link) is not GL_TRUE, read
+// with its pair of GL entry points; nothing when the status is GL_TRUE.
 template <typename GetIv, typename GetInfoLog>
-std::string infoLog(GLuint object, GetIv get_iv, GetInfoLog get_info_log) {
+std::optional<std::string> failureLog(GLuint object, GLenum status, GetIv get_iv,
+                                      GetInfoLog get_info_log) {
+  GLint ok = GL_FALSE;
+  get_iv(object, status, &ok);
+  if (ok == GL_TRUE) return std::nullopt;
   GLint length = 0;
   get_iv(object, GL_INFO_LOG_LENGTH, &length);
   std::string log(static_cast<size_t>(std::max(length, 1)), '\0');
@@ -40,12 +46,9 @@ GLuint compile(const GlFunctions& gl, std::string_view name) {
   const GLint length = static_cast<GLint>(source.size());
   gl.ShaderSource(shader, 1, &text, &length);
   gl.CompileShader(shader);
-  GLint ok = GL_FALSE;
-  gl.GetShaderiv(shader, GL_COMPILE_STATUS, &ok);
-  if (ok != GL_TRUE) {
-    const std::string log = infoLog(shader, gl.GetShaderiv, gl.GetShaderInfoLog);
+  if (const auto log = failureLog(shader, GL_COMPILE_STATUS, gl.GetShaderiv, gl.GetShaderInfoLog)) {
     gl.DeleteShader(shader);
-    throw std::runtime_error("shader " + std::string(name) + " does not compile: " + log);
+    throw std::runtime_error("shader " + std::string(name) + " does not compile: " + *log);
   }
   return shader;
 }
@@ -86,15 +89,12 @@ ShaderProgram::ShaderProgram(const GlContext& context, const ProgramSources& sou
   gl.DetachShader(id_, fragment);
   gl.DeleteShader(vertex);
   gl.DeleteShader(fragment);
-  GLint ok = GL_FALSE;
-  gl.GetProgramiv(id_, GL_LINK_STATUS, &ok);
-  if (ok != GL_TRUE) {
-    const std::string log = infoLog(id_, gl.GetProgramiv, gl.GetProgramInfoLog);
+  if (const auto log = failureLog(id_, GL_LINK_STATUS, gl.GetProgramiv, gl.GetProgramInfoLog)) {
     gl.DeleteProgram(id_);
     id_ = 0;
     throw std::runtime_error("program " + std::string(sources.name) + " (" +
                              std::string(sources.vertex_shader) + " + " +
-                             std::string(sources.fragment_shader) + ") does not link: " + log);
+                             std::string(sources.fragment_shader) + ") does not link: " + *log);
   }
 }
 
