@@ -14,6 +14,13 @@ namespace {
 
 constexpr double kPi = 3.14159265358979323846;
 
+// A glyph mesh under construction: positions and their normals, and triangles.
+struct GlyphParts {
+  std::vector<Eigen::Vector3d> positions;
+  std::vector<Eigen::Vector3d> normals;
+  std::vector<Eigen::Vector3i> triangles;
+};
+
 Mesh meshFrom(const std::vector<Eigen::Vector3d>& positions,
               const std::vector<Eigen::Vector3d>& normals,
               const std::vector<Eigen::Vector3i>& triangles) {
@@ -29,6 +36,33 @@ Mesh meshFrom(const std::vector<Eigen::Vector3d>& positions,
     mesh.triangles.row(static_cast<Eigen::Index>(i)) = triangles[i].transpose();
   }
   return mesh;
+}
+
+Mesh meshFrom(const GlyphParts& parts) {
+  return meshFrom(parts.positions, parts.normals, parts.triangles);
+}
+
+// Appends a disc of radius 1 about the z axis at height z, facing down (-z) or up (+z): a centre
+// and a rim of `segments` vertices of its own, so that its normals are the axis.
+void appendCap(int segments, double z, bool up, GlyphParts& parts) {
+  const Eigen::Vector3d normal(0, 0, up ? 1.0 : -1.0);
+  const int center = static_cast<int>(parts.positions.size());
+  parts.positions.emplace_back(0, 0, z);
+  parts.normals.push_back(normal);
+  for (int i = 0; i < segments; ++i) {
+    const double angle = 2.0 * kPi * i / segments;
+    parts.positions.emplace_back(std::cos(angle), std::sin(angle), z);
+    parts.normals.push_back(normal);
+  }
+  for (int i = 0; i < segments; ++i) {
+    const int a = center + 1 + i;
+    const int b = center + 1 + (i + 1) % segments;
+    if (up) {
+      parts.triangles.emplace_back(center, a, b);
+    } else {
+      parts.triangles.emplace_back(center, b, a);
+    }
+  }
 }
 
 }  // namespace
@@ -78,53 +112,29 @@ Mesh unitSphereMesh(int subdivisions) {
 
 Mesh unitCylinderMesh(int segments) {
   if (segments < 3) throw std::invalid_argument("unitCylinderMesh: need at least 3 segments");
-  std::vector<Eigen::Vector3d> p;
-  std::vector<Eigen::Vector3d> n;
-  std::vector<Eigen::Vector3i> t;
+  GlyphParts parts;
   // Sides: a ring at z = 0 and one at z = 1 with radial normals.
   for (int i = 0; i < segments; ++i) {
     const double angle = 2.0 * kPi * i / segments;
     const Eigen::Vector3d radial(std::cos(angle), std::sin(angle), 0.0);
-    p.push_back(radial);
-    n.push_back(radial);
-    p.push_back(radial + Eigen::Vector3d::UnitZ());
-    n.push_back(radial);
+    parts.positions.push_back(radial);
+    parts.normals.push_back(radial);
+    parts.positions.push_back(radial + Eigen::Vector3d::UnitZ());
+    parts.normals.push_back(radial);
   }
   for (int i = 0; i < segments; ++i) {
     const int j = (i + 1) % segments;
-    t.emplace_back(2 * i, 2 * j, 2 * j + 1);
-    t.emplace_back(2 * i, 2 * j + 1, 2 * i + 1);
+    parts.triangles.emplace_back(2 * i, 2 * j, 2 * j + 1);
+    parts.triangles.emplace_back(2 * i, 2 * j + 1, 2 * i + 1);
   }
-  // Caps: their own vertices, so their normals are the axis.
-  for (int cap = 0; cap < 2; ++cap) {
-    const double z = cap;
-    const Eigen::Vector3d normal(0, 0, cap == 0 ? -1.0 : 1.0);
-    const int center = static_cast<int>(p.size());
-    p.emplace_back(0, 0, z);
-    n.push_back(normal);
-    for (int i = 0; i < segments; ++i) {
-      const double angle = 2.0 * kPi * i / segments;
-      p.emplace_back(std::cos(angle), std::sin(angle), z);
-      n.push_back(normal);
-    }
-    for (int i = 0; i < segments; ++i) {
-      const int a = center + 1 + i;
-      const int b = center + 1 + (i + 1) % segments;
-      if (cap == 0) {
-        t.emplace_back(center, b, a);
-      } else {
-        t.emplace_back(center, a, b);
-      }
-    }
-  }
-  return meshFrom(p, n, t);
+  appendCap(segments, 0.0, false, parts);
+  appendCap(segments, 1.0, true, parts);
+  return meshFrom(parts);
 }
 
 Mesh unitConeMesh(int segments) {
   if (segments < 3) throw std::invalid_argument("unitConeMesh: need at least 3 segments");
-  std::vector<Eigen::Vector3d> p;
-  std::vector<Eigen::Vector3d> n;
-  std::vector<Eigen::Vector3i> t;
+  GlyphParts parts;
   // The side normal of a cone of radius 1 and height 1 leans 45 degrees up from radial.
   auto sideNormal = [](double angle) {
     return Eigen::Vector3d(std::cos(angle), std::sin(angle), 1.0).normalized();
@@ -132,35 +142,23 @@ Mesh unitConeMesh(int segments) {
   for (int i = 0; i < segments; ++i) {
     const double angle = 2.0 * kPi * i / segments;
     const double next = 2.0 * kPi * (i + 1) / segments;
-    const int base = static_cast<int>(p.size());
-    p.emplace_back(std::cos(angle), std::sin(angle), 0.0);
-    n.push_back(sideNormal(angle));
-    p.emplace_back(std::cos(next), std::sin(next), 0.0);
-    n.push_back(sideNormal(next));
+    const int base = static_cast<int>(parts.positions.size());
+    parts.positions.emplace_back(std::cos(angle), std::sin(angle), 0.0);
+    parts.normals.push_back(sideNormal(angle));
+    parts.positions.emplace_back(std::cos(next), std::sin(next), 0.0);
+    parts.normals.push_back(sideNormal(next));
     // One apex vertex per face, with the normal of the face's middle: a shared apex normal
     // (straight up) would shade the tip wrongly.
-    p.emplace_back(0.0, 0.0, 1.0);
-    n.push_back(sideNormal(0.5 * (angle + next)));
-    t.emplace_back(base, base + 1, base + 2);
+    parts.positions.emplace_back(0.0, 0.0, 1.0);
+    parts.normals.push_back(sideNormal(0.5 * (angle + next)));
+    parts.triangles.emplace_back(base, base + 1, base + 2);
   }
-  const int center = static_cast<int>(p.size());
-  p.emplace_back(0, 0, 0);
-  n.emplace_back(0, 0, -1);
-  for (int i = 0; i < segments; ++i) {
-    const double angle = 2.0 * kPi * i / segments;
-    p.emplace_back(std::cos(angle), std::sin(angle), 0.0);
-    n.emplace_back(0, 0, -1);
-  }
-  for (int i = 0; i < segments; ++i) {
-    t.emplace_back(center, center + 1 + (i + 1) % segments, center + 1 + i);
-  }
-  return meshFrom(p, n, t);
+  appendCap(segments, 0.0, false, parts);
+  return meshFrom(parts);
 }
 
 Mesh unitCubeMesh() {
-  std::vector<Eigen::Vector3d> p;
-  std::vector<Eigen::Vector3d> n;
-  std::vector<Eigen::Vector3i> t;
+  GlyphParts parts;
   for (int axis = 0; axis < 3; ++axis) {
     for (int side = 0; side < 2; ++side) {
       const double sign = side == 0 ? -1.0 : 1.0;
@@ -170,16 +168,16 @@ Mesh unitCubeMesh() {
       Eigen::Vector3d u = Eigen::Vector3d::Zero();
       u[(axis + 1) % 3] = 1.0;
       const Eigen::Vector3d v = normal.cross(u);
-      const int base = static_cast<int>(p.size());
+      const int base = static_cast<int>(parts.positions.size());
       for (const auto& [a, b] : {std::pair{-1, -1}, {1, -1}, {1, 1}, {-1, 1}}) {
-        p.push_back(0.5 * (normal + a * u + b * v));
-        n.push_back(normal);
+        parts.positions.push_back(0.5 * (normal + a * u + b * v));
+        parts.normals.push_back(normal);
       }
-      t.emplace_back(base, base + 1, base + 2);
-      t.emplace_back(base, base + 2, base + 3);
+      parts.triangles.emplace_back(base, base + 1, base + 2);
+      parts.triangles.emplace_back(base, base + 2, base + 3);
     }
   }
-  return meshFrom(p, n, t);
+  return meshFrom(parts);
 }
 
 std::array<OrientedBox, 3> gripperBoxes(const ParallelGripper& gripper) {
