@@ -158,107 +158,113 @@ void appendMesh(const Mesh& mesh, size_t mesh_index, SceneGeometry& out) {
   out.mesh_draws.push_back(draw);
 }
 
+// Whether an element of this size is drawn: throws for a negative (or NaN) `what`, false for
+// zero.
+bool drawnSize(double size, const std::string& name, const char* what) {
+  if (!(size >= 0.0)) throw std::invalid_argument(name + ": " + what + " must be >= 0");
+  return size != 0.0;
+}
+
+// A segment from a to b, or a point where a == b, drawn `width` pixels wide.
+ScreenInstance screenInstance(const Eigen::Vector3d& a, const Eigen::Vector3d& b, double width,
+                              const Rgb& color) {
+  ScreenInstance instance;
+  for (int k = 0; k < 3; ++k) {
+    instance.start[k] = static_cast<float>(a[k]);
+    instance.end[k] = static_cast<float>(b[k]);
+  }
+  instance.half_width_pixels = static_cast<float>(0.5 * width);
+  setColor(instance.color, color);
+  return instance;
+}
+
+void appendSphere(const Sphere& sphere, size_t index, SceneGeometry& out) {
+  const std::string name = "sphere " + std::to_string(index);
+  checkFinite(sphere.center, name);
+  if (!drawnSize(sphere.radius, name, "radius")) return;
+  out.glyphs[kGlyphSphere].push_back(
+      makeInstance(sphere.radius * Eigen::Matrix3d::Identity(), sphere.center, sphere.color));
+}
+
+void appendSegment(const Segment& segment, size_t index, SceneGeometry& out) {
+  const std::string name = "segment " + std::to_string(index);
+  checkFinite(segment.a, name);
+  checkFinite(segment.b, name);
+  if (!drawnSize(segment.width, name, "width")) return;
+  if (segment.width_unit == WidthUnit::kPixels) {
+    out.screen_segments.push_back(
+        screenInstance(segment.a, segment.b, segment.width, segment.color));
+    return;
+  }
+  const Eigen::Vector3d span = segment.b - segment.a;
+  const double length = span.norm();
+  if (length == 0.0) return;
+  out.glyphs[kGlyphCylinder].push_back(
+      alongAxis(segment.a, span / length, length, 0.5 * segment.width, segment.color));
+}
+
+// A shaft (cylinder) unless the head takes the whole length, and a head (cone).
+void appendArrow(const Arrow& arrow, size_t index, SceneGeometry& out) {
+  const std::string name = "arrow " + std::to_string(index);
+  checkFinite(arrow.origin, name);
+  checkFinite(arrow.direction, name);
+  if (!(arrow.length >= 0.0) || arrow.shaft_radius < 0.0 || arrow.head_length < 0.0 ||
+      arrow.head_radius < 0.0) {
+    throw std::invalid_argument(name + ": sizes must be >= 0");
+  }
+  const double norm = arrow.direction.norm();
+  if (norm == 0.0 || arrow.length == 0.0) return;
+  const Eigen::Vector3d axis = arrow.direction / norm;
+  const double shaft_radius = arrow.shaft_radius > 0.0 ? arrow.shaft_radius : 0.025 * arrow.length;
+  const double head_length =
+      std::min(arrow.length, arrow.head_length > 0.0 ? arrow.head_length : 0.25 * arrow.length);
+  const double head_radius = arrow.head_radius > 0.0 ? arrow.head_radius : 2.4 * shaft_radius;
+  const double shaft_length = arrow.length - head_length;
+  if (shaft_length > 0.0) {
+    out.glyphs[kGlyphCylinder].push_back(
+        alongAxis(arrow.origin, axis, shaft_length, shaft_radius, arrow.color));
+  }
+  out.glyphs[kGlyphCone].push_back(
+      alongAxis(arrow.origin + shaft_length * axis, axis, head_length, head_radius, arrow.color));
+}
+
+// Its two fingers and palm, as boxes.
+void appendGripper(const ParallelGripper& gripper, size_t index, SceneGeometry& out) {
+  const std::string name = "gripper " + std::to_string(index);
+  checkFinite(gripper.p, name);
+  checkFinite(gripper.q, name);
+  checkFinite(gripper.approach, name);
+  std::array<OrientedBox, 3> boxes;
+  try {
+    boxes = gripperBoxes(gripper);
+  } catch (const std::invalid_argument& error) {
+    throw std::invalid_argument(name + ": " + error.what());
+  }
+  for (const OrientedBox& box : boxes) {
+    // The unit cube has edge 1, so each axis scales by the full edge length.
+    const Eigen::Matrix3d linear = box.axes * (2.0 * box.half_extents).asDiagonal();
+    out.glyphs[kGlyphBox].push_back(makeInstance(linear, box.center, gripper.color));
+  }
+}
+
+void appendPoint(const Point& point, size_t index, SceneGeometry& out) {
+  const std::string name = "point " + std::to_string(index);
+  checkFinite(point.position, name);
+  if (!drawnSize(point.size, name, "size")) return;
+  out.screen_points.push_back(
+      screenInstance(point.position, point.position, point.size, point.color));
+}
+
 }  // namespace
 
 SceneGeometry buildSceneGeometry(const Scene& scene) {
   SceneGeometry out;
   for (size_t i = 0; i < scene.meshes.size(); ++i) appendMesh(scene.meshes[i], i, out);
-
-  for (size_t i = 0; i < scene.spheres.size(); ++i) {
-    const Sphere& sphere = scene.spheres[i];
-    const std::string name = "sphere " + std::to_string(i);
-    checkFinite(sphere.center, name);
-    if (!(sphere.radius >= 0.0)) throw std::invalid_argument(name + ": radius must be >= 0");
-    if (sphere.radius == 0.0) continue;
-    out.glyphs[kGlyphSphere].push_back(
-        makeInstance(sphere.radius * Eigen::Matrix3d::Identity(), sphere.center, sphere.color));
-  }
-
-  for (size_t i = 0; i < scene.segments.size(); ++i) {
-    const Segment& segment = scene.segments[i];
-    const std::string name = "segment " + std::to_string(i);
-    checkFinite(segment.a, name);
-    checkFinite(segment.b, name);
-    if (!(segment.width >= 0.0)) throw std::invalid_argument(name + ": width must be >= 0");
-    if (segment.width == 0.0) continue;
-    if (segment.width_unit == WidthUnit::kPixels) {
-      ScreenInstance instance;
-      for (int k = 0; k < 3; ++k) {
-        instance.start[k] = static_cast<float>(segment.a[k]);
-        instance.end[k] = static_cast<float>(segment.b[k]);
-      }
-      instance.half_width_pixels = static_cast<float>(0.5 * segment.width);
-      setColor(instance.color, segment.color);
-      out.screen_segments.push_back(instance);
-    } else {
-      const Eigen::Vector3d span = segment.b - segment.a;
-      const double length = span.norm();
-      if (length == 0.0) continue;
-      out.glyphs[kGlyphCylinder].push_back(
-          alongAxis(segment.a, span / length, length, 0.5 * segment.width, segment.color));
-    }
-  }
-
-  for (size_t i = 0; i < scene.arrows.size(); ++i) {
-    const Arrow& arrow = scene.arrows[i];
-    const std::string name = "arrow " + std::to_string(i);
-    checkFinite(arrow.origin, name);
-    checkFinite(arrow.direction, name);
-    if (!(arrow.length >= 0.0) || arrow.shaft_radius < 0.0 || arrow.head_length < 0.0 ||
-        arrow.head_radius < 0.0) {
-      throw std::invalid_argument(name + ": sizes must be >= 0");
-    }
-    const double norm = arrow.direction.norm();
-    if (norm == 0.0 || arrow.length == 0.0) continue;
-    const Eigen::Vector3d axis = arrow.direction / norm;
-    const double shaft_radius =
-        arrow.shaft_radius > 0.0 ? arrow.shaft_radius : 0.025 * arrow.length;
-    const double head_length =
-        std::min(arrow.length, arrow.head_length > 0.0 ? arrow.head_length : 0.25 * arrow.length);
-    const double head_radius = arrow.head_radius > 0.0 ? arrow.head_radius : 2.4 * shaft_radius;
-    const double shaft_length = arrow.length - head_length;
-    if (shaft_length > 0.0) {
-      out.glyphs[kGlyphCylinder].push_back(
-          alongAxis(arrow.origin, axis, shaft_length, shaft_radius, arrow.color));
-    }
-    out.glyphs[kGlyphCone].push_back(
-        alongAxis(arrow.origin + shaft_length * axis, axis, head_length, head_radius, arrow.color));
-  }
-
-  for (size_t i = 0; i < scene.grippers.size(); ++i) {
-    const ParallelGripper& gripper = scene.grippers[i];
-    const std::string name = "gripper " + std::to_string(i);
-    checkFinite(gripper.p, name);
-    checkFinite(gripper.q, name);
-    checkFinite(gripper.approach, name);
-    std::array<OrientedBox, 3> boxes;
-    try {
-      boxes = gripperBoxes(gripper);
-    } catch (const std::invalid_argument& error) {
-      throw std::invalid_argument(name + ": " + error.what());
-    }
-    for (const OrientedBox& box : boxes) {
-      // The unit cube has edge 1, so each axis scales by the full edge length.
-      const Eigen::Matrix3d linear = box.axes * (2.0 * box.half_extents).asDiagonal();
-      out.glyphs[kGlyphBox].push_back(makeInstance(linear, box.center, gripper.color));
-    }
-  }
-
-  for (size_t i = 0; i < scene.points.size(); ++i) {
-    const Point& point = scene.points[i];
-    const std::string name = "point " + std::to_string(i);
-    checkFinite(point.position, name);
-    if (!(point.size >= 0.0)) throw std::invalid_argument(name + ": size must be >= 0");
-    if (point.size == 0.0) continue;
-    ScreenInstance instance;
-    for (int k = 0; k < 3; ++k) {
-      instance.start[k] = static_cast<float>(point.position[k]);
-      instance.end[k] = instance.start[k];
-    }
-    instance.half_width_pixels = static_cast<float>(0.5 * point.size);
-    setColor(instance.color, point.color);
-    out.screen_points.push_back(instance);
-  }
+  for (size_t i = 0; i < scene.spheres.size(); ++i) appendSphere(scene.spheres[i], i, out);
+  for (size_t i = 0; i < scene.segments.size(); ++i) appendSegment(scene.segments[i], i, out);
+  for (size_t i = 0; i < scene.arrows.size(); ++i) appendArrow(scene.arrows[i], i, out);
+  for (size_t i = 0; i < scene.grippers.size(); ++i) appendGripper(scene.grippers[i], i, out);
+  for (size_t i = 0; i < scene.points.size(); ++i) appendPoint(scene.points[i], i, out);
   return out;
 }
 
