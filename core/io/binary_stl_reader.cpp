@@ -7,6 +7,7 @@
 #include <memory>
 #include <vector>
 
+#include "core/mesh/first_occurrence_numbering.h"
 #include "core/util/errors.h"
 
 namespace dk::mesh_io {
@@ -20,9 +21,6 @@ std::pair<TriangleMesh, SceneCounts> readBinaryStl(const std::string& path, std:
     throw InputError(path, "read error");
   }
   using Corner = std::array<float, 3>;
-  std::vector<Corner> corners;  // distinct, in order of first occurrence
-  std::vector<int> slots(16, -1);
-  std::size_t mask = slots.size() - 1;
   auto hashOf = [](const Corner& c) {
     std::uint64_t h = 0;
     for (const float x : c) {
@@ -34,25 +32,7 @@ std::pair<TriangleMesh, SceneCounts> readBinaryStl(const std::string& path, std:
     }
     return h;
   };
-  auto insert = [&](const Corner& c) {
-    std::size_t at = hashOf(c) & mask;
-    for (; slots[at] >= 0; at = (at + 1) & mask) {
-      const Corner& q = corners[slots[at]];
-      if (q[0] == c[0] && q[1] == c[1] && q[2] == c[2]) return slots[at];
-    }
-    slots[at] = static_cast<int>(corners.size());
-    corners.push_back(c);
-    if (2 * corners.size() > slots.size()) {
-      slots.assign(2 * slots.size(), -1);
-      mask = slots.size() - 1;
-      for (std::size_t k = 0; k < corners.size(); ++k) {
-        std::size_t to = hashOf(corners[k]) & mask;
-        while (slots[to] >= 0) to = (to + 1) & mask;
-        slots[to] = static_cast<int>(k);
-      }
-    }
-    return static_cast<int>(corners.size()) - 1;
-  };
+  FirstOccurrenceNumbering<Corner, decltype(hashOf)> numbering(16, hashOf);
 
   TriangleMesh mesh;
   mesh.triangles.resize(facets, 3);
@@ -67,10 +47,11 @@ std::pair<TriangleMesh, SceneCounts> readBinaryStl(const std::string& path, std:
       for (int k = 0; k < 3; ++k) {
         Corner c;
         std::memcpy(c.data(), facet + 12 * k, sizeof c);
-        mesh.triangles(f, k) = insert(c);
+        mesh.triangles(f, k) = numbering.number(c);
       }
     }
   }
+  const std::vector<Corner>& corners = numbering.keys();  // distinct, in order of first occurrence
   mesh.vertices.resize(static_cast<Eigen::Index>(corners.size()), 3);
   for (std::size_t k = 0; k < corners.size(); ++k) {
     mesh.vertices.row(static_cast<Eigen::Index>(k)) << corners[k][0], corners[k][1], corners[k][2];

@@ -11,6 +11,8 @@
 #include <tuple>
 #include <vector>
 
+#include "core/mesh/first_occurrence_numbering.h"
+
 namespace dk {
 namespace {
 
@@ -59,40 +61,19 @@ std::size_t tableCapacity(std::size_t elements) {
 }
 
 // The distinct positions of `v`'s usable vertices in order of first occurrence, and each
-// vertex's position number. Open addressing over position numbers, linear probing, at most half
-// full; lookups never depend on iteration order, so the numbering does not depend on the hash.
-void numberExactPositions(const Points& v, const std::vector<char>& usable,
+// vertex's position number.
+void numberExactPositions(const Points& v, const std::vector<char>& usable, int usable_count,
                           std::vector<Position>& positions, std::vector<int>& position_of) {
   const int n = static_cast<int>(v.rows());
   position_of.assign(n, -1);
-  std::vector<int> slots(tableCapacity(static_cast<std::size_t>(n) / 2), -1);
-  std::size_t mask = slots.size() - 1;
   auto hashOf = [](const Position& p) { return hash3(bitsOf(p[0]), bitsOf(p[1]), bitsOf(p[2])); };
+  FirstOccurrenceNumbering<Position, decltype(hashOf)> numbering(
+      tableCapacity(static_cast<std::size_t>(n) / 2), hashOf);
+  numbering.reserve(static_cast<std::size_t>(usable_count));
   for (int i = 0; i < n; ++i) {
-    if (!usable[i]) continue;
-    const Position p{v(i, 0), v(i, 1), v(i, 2)};
-    std::size_t at = hashOf(p) & mask;
-    for (; slots[at] >= 0; at = (at + 1) & mask) {
-      const Position& q = positions[slots[at]];
-      if (q[0] == p[0] && q[1] == p[1] && q[2] == p[2]) break;
-    }
-    if (slots[at] >= 0) {
-      position_of[i] = slots[at];
-      continue;
-    }
-    slots[at] = static_cast<int>(positions.size());
-    position_of[i] = slots[at];
-    positions.push_back(p);
-    if (2 * positions.size() > slots.size()) {  // grow: rehash every position
-      slots.assign(2 * slots.size(), -1);
-      mask = slots.size() - 1;
-      for (std::size_t k = 0; k < positions.size(); ++k) {
-        std::size_t to = hashOf(positions[k]) & mask;
-        while (slots[to] >= 0) to = (to + 1) & mask;
-        slots[to] = static_cast<int>(k);
-      }
-    }
+    if (usable[i]) position_of[i] = numbering.number({v(i, 0), v(i, 1), v(i, 2)});
   }
+  positions = numbering.takeKeys();
 }
 
 // For every position, the lowest-numbered earlier position within `tolerance` that is itself a
@@ -210,9 +191,8 @@ CleanReport cleanMesh(TriangleMesh& mesh, double weld_tolerance_relative) {
   // occurrence: that occurrence, or a lower representative, is within reach, and every later
   // representative has a higher index), so only distinct positions enter the grid.
   std::vector<Position> positions;
-  positions.reserve(static_cast<std::size_t>(usable_count));
   std::vector<int> position_of;  // per vertex: its welded position, -1 when not usable
-  numberExactPositions(vertices, usable, positions, position_of);
+  numberExactPositions(vertices, usable, usable_count, positions, position_of);
   if (tolerance > 0.0) {
     // Renumber the representatives densely in place, keeping their order; a joined position
     // takes its representative's (lower, already renumbered) number.
