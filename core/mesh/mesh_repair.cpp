@@ -144,79 +144,72 @@ std::vector<int> joinWithinTolerance(const std::vector<Position>& positions,
   return joined;
 }
 
-// The windings seen among the faces of one vertex set.
-enum Winding : unsigned char { kEven = 1, kOdd = 2 };
-
-}  // namespace
-
-CleanReport cleanMesh(TriangleMesh& mesh, double weld_tolerance_relative) {
-  CleanReport report;
-  const int vertex_count = mesh.vertexCount();
-  const int face_count = mesh.triangleCount();
-  Points& vertices = mesh.vertices;
-  Triangles& triangles = mesh.triangles;
-
-  std::vector<char> usable(vertex_count, 0);  // referenced and finite
-  for (int f = 0; f < face_count; ++f) {
+// The vertices some triangle refers to.
+std::vector<char> referencedVertices(const Triangles& triangles, int vertex_count) {
+  std::vector<char> referenced(vertex_count, 0);
+  for (int f = 0; f < static_cast<int>(triangles.rows()); ++f) {
     for (int k = 0; k < 3; ++k) {
       const int i = triangles(f, k);
       assert(i >= 0 && i < vertex_count && "cleanMesh: triangle index out of range");
-      usable[i] = 1;
+      referenced[i] = 1;
     }
   }
+  return referenced;
+}
 
-  // Unreferenced vertices may hold garbage (NaN, far-away points): keep them out of the box.
+// The bounding box of the usable vertices and how many there are; a non-finite one is no
+// longer usable.
+struct UsableBox {
   Eigen::AlignedBox3d box;
   int usable_count = 0;
-  for (int i = 0; i < vertex_count; ++i) {
+};
+
+UsableBox boxOfFinite(const Points& vertices, std::vector<char>& usable) {
+  UsableBox out;
+  for (int i = 0; i < static_cast<int>(vertices.rows()); ++i) {
     if (!usable[i]) continue;
     const Eigen::Vector3d p = vertices.row(i).transpose();
     if (p.allFinite()) {
-      box.extend(p);
-      ++usable_count;
+      out.box.extend(p);
+      ++out.usable_count;
     } else {
       usable[i] = 0;
     }
   }
-  const double diagonal = box.isEmpty() ? 0.0 : box.diagonal().norm();
-  const Eigen::Vector3d origin = box.isEmpty() ? Eigen::Vector3d::Zero() : box.min();
+  return out;
+}
 
-  double tolerance = weld_tolerance_relative * diagonal;
-  if (!(tolerance >= kSmallestToleranceRelative * diagonal) || !std::isfinite(tolerance)) {
-    tolerance = 0.0;
-  }
-  report.weld_distance = tolerance;
-
-  // Welding: exact copies first (a copy always joins the representative of its first
-  // occurrence: that occurrence, or a lower representative, is within reach, and every later
-  // representative has a higher index), so only distinct positions enter the grid.
-  std::vector<Position> positions;
-  std::vector<int> position_of;  // per vertex: its welded position, -1 when not usable
-  numberExactPositions(vertices, usable, usable_count, positions, position_of);
-  if (tolerance > 0.0) {
-    // Renumber the representatives densely in place, keeping their order; a joined position
-    // takes its representative's (lower, already renumbered) number.
-    std::vector<int> number = joinWithinTolerance(positions, origin, tolerance);
-    int representatives = 0;
-    for (int k = 0; k < static_cast<int>(positions.size()); ++k) {
-      if (number[k] == k) {
-        positions[representatives] = positions[k];
-        number[k] = representatives++;
-      } else {
-        number[k] = number[number[k]];
-      }
-    }
-    report.near_vertices_welded = static_cast<int>(positions.size()) - representatives;
-    positions.resize(representatives);
-    for (int& k : position_of) {
-      if (k >= 0) k = number[k];
+// Joins the positions within `tolerance` of a lower representative (joinWithinTolerance) and
+// renumbers: `positions` keeps the representatives, `position_of` points at them. Returns how
+// many positions were joined.
+int weldNearPositions(const Eigen::Vector3d& origin, double tolerance,
+                      std::vector<Position>& positions, std::vector<int>& position_of) {
+  // Renumber the representatives densely in place, keeping their order; a joined position
+  // takes its representative's (lower, already renumbered) number.
+  std::vector<int> number = joinWithinTolerance(positions, origin, tolerance);
+  int representatives = 0;
+  for (int k = 0; k < static_cast<int>(positions.size()); ++k) {
+    if (number[k] == k) {
+      positions[representatives] = positions[k];
+      number[k] = representatives++;
+    } else {
+      number[k] = number[number[k]];
     }
   }
-  const int position_count = static_cast<int>(positions.size());
-  report.vertices_welded = usable_count - position_count;
+  const int joined = static_cast<int>(positions.size()) - representatives;
+  positions.resize(representatives);
+  for (int& k : position_of) {
+    if (k >= 0) k = number[k];
+  }
+  return joined;
+}
 
-  // Faces on welded positions, in place; degenerate ones are not kept.
-  const double min_area = kDegenerateAreaRelative * diagonal * diagonal;
+// Moves every face onto the welded positions, in place, and says which are kept: not those
+// with a repeated or unusable vertex, nor those of area below `min_area`.
+std::vector<char> dropDegenerateFaces(Triangles& triangles, const std::vector<int>& position_of,
+                                      const std::vector<Position>& positions, double min_area,
+                                      CleanReport& report) {
+  const int face_count = static_cast<int>(triangles.rows());
   std::vector<char> keep(face_count, 0);
   for (int f = 0; f < face_count; ++f) {
     int t[3];
@@ -238,7 +231,17 @@ CleanReport cleanMesh(TriangleMesh& mesh, double weld_tolerance_relative) {
     }
     keep[f] = 1;
   }
+  return keep;
+}
 
+// The windings seen among the faces of one vertex set.
+enum Winding : unsigned char { kEven = 1, kOdd = 2 };
+
+// Unkeeps the kept faces that share their vertex set with another: later copies of a set seen
+// with one winding, every copy of a set seen with both (a fin).
+void dropDuplicateFaces(const Triangles& triangles, int position_count, std::vector<char>& keep,
+                        CleanReport& report) {
+  const int face_count = static_cast<int>(triangles.rows());
   // Faces sharing a vertex set share their smallest vertex: bucket the faces by it (a counting
   // sort, stable in face order), sort each bucket by the other two, and decide per run.
   auto smallest = [&](int f) {
@@ -292,10 +295,17 @@ CleanReport cleanMesh(TriangleMesh& mesh, double weld_tolerance_relative) {
       run = end;
     }
   }
+}
 
-  // Positions no kept face uses go; the rest keep their order (that of their vertices).
-  std::vector<int>& new_index = bucket;  // reused: one entry per position
-  std::fill(new_index.begin(), new_index.end(), -1);
+// Writes the kept faces and the positions they use over `mesh`, the positions in their order
+// (that of their vertices). Returns how many positions are kept.
+int compactMesh(const std::vector<Position>& positions, const std::vector<char>& keep,
+                TriangleMesh& mesh) {
+  const int position_count = static_cast<int>(positions.size());
+  const int face_count = static_cast<int>(mesh.triangles.rows());
+  Points& vertices = mesh.vertices;
+  Triangles& triangles = mesh.triangles;
+  std::vector<int> new_index(position_count, -1);
   for (int f = 0; f < face_count; ++f) {
     if (!keep[f]) continue;
     for (int k = 0; k < 3; ++k) new_index[triangles(f, k)] = 0;
@@ -304,9 +314,6 @@ CleanReport cleanMesh(TriangleMesh& mesh, double weld_tolerance_relative) {
   for (int k = 0; k < position_count; ++k) {
     if (new_index[k] == 0) new_index[k] = next++;
   }
-  // Welded-away vertices are counted as welded, not as unused.
-  report.unused_vertices_removed = vertex_count - next - report.vertices_welded;
-
   // Written over the input, which is no longer needed; shrinking reallocates in place.
   for (int k = 0; k < position_count; ++k) {
     if (new_index[k] >= 0) {
@@ -321,6 +328,48 @@ CleanReport cleanMesh(TriangleMesh& mesh, double weld_tolerance_relative) {
     ++kept;
   }
   triangles.conservativeResize(kept, 3);
+  return next;
+}
+
+}  // namespace
+
+CleanReport cleanMesh(TriangleMesh& mesh, double weld_tolerance_relative) {
+  CleanReport report;
+  const int vertex_count = mesh.vertexCount();
+
+  std::vector<char> usable = referencedVertices(mesh.triangles, vertex_count);  // and finite
+  // Unreferenced vertices may hold garbage (NaN, far-away points): keep them out of the box.
+  const UsableBox usable_box = boxOfFinite(mesh.vertices, usable);
+  const Eigen::AlignedBox3d& box = usable_box.box;
+  const double diagonal = box.isEmpty() ? 0.0 : box.diagonal().norm();
+  const Eigen::Vector3d origin = box.isEmpty() ? Eigen::Vector3d::Zero() : box.min();
+
+  double tolerance = weld_tolerance_relative * diagonal;
+  if (!(tolerance >= kSmallestToleranceRelative * diagonal) || !std::isfinite(tolerance)) {
+    tolerance = 0.0;
+  }
+  report.weld_distance = tolerance;
+
+  // Welding: exact copies first (a copy always joins the representative of its first
+  // occurrence: that occurrence, or a lower representative, is within reach, and every later
+  // representative has a higher index), so only distinct positions enter the grid.
+  std::vector<Position> positions;
+  std::vector<int> position_of;  // per vertex: its welded position, -1 when not usable
+  numberExactPositions(mesh.vertices, usable, usable_box.usable_count, positions, position_of);
+  if (tolerance > 0.0) {
+    report.near_vertices_welded = weldNearPositions(origin, tolerance, positions, position_of);
+  }
+  const int position_count = static_cast<int>(positions.size());
+  report.vertices_welded = usable_box.usable_count - position_count;
+
+  const double min_area = kDegenerateAreaRelative * diagonal * diagonal;
+  std::vector<char> keep =
+      dropDegenerateFaces(mesh.triangles, position_of, positions, min_area, report);
+  dropDuplicateFaces(mesh.triangles, position_count, keep, report);
+
+  // Positions no kept face uses go; welded-away vertices are counted as welded, not as unused.
+  const int kept_positions = compactMesh(positions, keep, mesh);
+  report.unused_vertices_removed = vertex_count - kept_positions - report.vertices_welded;
   return report;
 }
 
