@@ -135,36 +135,46 @@ class ContentLines {
   long taken_ = 0;
 };
 
-}  // namespace
+// What an OFF header says.
+struct OffHeader {
+  bool homogeneous = false;  // 4OFF: a fourth coordinate divides the other three
+  long vertex_count = 0;
+  long face_count = 0;
+};
 
-// assimp's OFF reader takes comment lines inside the face list for faces and drops as many real
-// faces from the end (CGAL writes such comments), clamps out-of-range indices and skips
-// polygons of more than 9 vertices. So the file is checked here and handed to assimp as a
-// plain OFF without comments.
-AssimpInput checkOff(const std::string& path, const LoadOptions& options) {
-  const std::string text = readFile(path);
-  ContentLines lines(text);
+// Whether the keyword (such as "STCNOFF", "4OFF") declares homogeneous coordinates; throws for
+// a keyword that is not an OFF one or asks for other than 3 dimensions.
+bool isHomogeneousOff(const std::string& path, const std::string& keyword) {
+  const std::size_t off_at = keyword.size() - 3;
+  std::string rest = keyword.substr(0, off_at);
+  bool homogeneous = false;
+  if (rest.rfind("ST", 0) == 0) rest = rest.substr(2);
+  if (!rest.empty() && rest[0] == 'C') rest = rest.substr(1);
+  if (!rest.empty() && rest[0] == 'N') rest = rest.substr(1);
+  if (!rest.empty() && rest[0] == '4') {
+    homogeneous = true;
+    rest = rest.substr(1);
+  }
+  if (rest == "n") {
+    throw InputError(path, "OFF files of other than 3 dimensions are not supported");
+  }
+  if (!rest.empty()) throw InputError(path, "unknown OFF header '" + printable(keyword) + "'");
+  return homogeneous;
+}
+
+// The keyword, if any, and the counts, which may share its line or follow on the next lines;
+// `lines` is left at the last line of the header.
+OffHeader readOffHeader(const std::string& path, ContentLines& lines) {
   std::string line;
   if (!lines.next(line)) throw InputError(path, "not an OFF file: only comments and blank lines");
 
   std::istringstream header(line);
   std::string keyword;
   header >> keyword;
-  bool homogeneous = false;
+  OffHeader out;
   const std::size_t off_at = keyword.size() >= 3 ? keyword.size() - 3 : 0;
   if (keyword.size() >= 3 && keyword.compare(off_at, 3, "OFF") == 0) {
-    std::string rest = keyword.substr(0, off_at);
-    if (rest.rfind("ST", 0) == 0) rest = rest.substr(2);
-    if (!rest.empty() && rest[0] == 'C') rest = rest.substr(1);
-    if (!rest.empty() && rest[0] == 'N') rest = rest.substr(1);
-    if (!rest.empty() && rest[0] == '4') {
-      homogeneous = true;
-      rest = rest.substr(1);
-    }
-    if (rest == "n") {
-      throw InputError(path, "OFF files of other than 3 dimensions are not supported");
-    }
-    if (!rest.empty()) throw InputError(path, "unknown OFF header '" + printable(keyword) + "'");
+    out.homogeneous = isHomogeneousOff(path, keyword);
   } else if (keyword.empty() || !std::isdigit(static_cast<unsigned char>(keyword[0]))) {
     throw InputError(path, "not an OFF file: the first word is '" + printable(keyword) + "'");
   } else {
@@ -172,7 +182,6 @@ AssimpInput checkOff(const std::string& path, const LoadOptions& options) {
     header.clear();
   }
 
-  // The three counts may share the keyword's line or follow on the next lines.
   long counts[3] = {-1, -1, 0};
   int have = 0;
   for (;;) {
@@ -190,8 +199,15 @@ AssimpInput checkOff(const std::string& path, const LoadOptions& options) {
     header.str(line);
     header.clear();
   }
-  const long vertex_count = counts[0];
-  const long face_count = counts[1];
+  out.vertex_count = counts[0];
+  out.face_count = counts[1];
+  return out;
+}
+
+// Refuses a file without faces, or one over the limits, before any of its data is read.
+void checkOffCounts(const std::string& path, const OffHeader& header, const LoadOptions& options) {
+  const long vertex_count = header.vertex_count;
+  const long face_count = header.face_count;
   if (vertex_count == 0 || face_count == 0) throw InputError(path, "OFF file holds no faces");
   if (vertex_count > INT_MAX / 3 || face_count > options.max_triangles) {
     throw InputError(path, "too many faces: " + std::to_string(face_count) + " faces and " +
@@ -199,40 +215,64 @@ AssimpInput checkOff(const std::string& path, const LoadOptions& options) {
                                std::to_string(options.max_triangles) + " triangles)");
   }
   if (vertex_count > vertexLimit(options)) throw tooManyVertices(path, vertex_count, options);
-  const long header_lines = lines.taken();
-  auto nextDataLine = [&] {
-    if (!lines.next(line)) {
-      throw InputError(path, "OFF header claims " + std::to_string(vertex_count) +
-                                 " vertices and " + std::to_string(face_count) +
-                                 " faces but the file holds " +
-                                 std::to_string(lines.taken() - header_lines) + " data lines");
-    }
-  };
+}
 
-  std::ostringstream out;
-  out.precision(17);
-  out << "OFF\n" << vertex_count << ' ' << face_count << " 0\n";
-  for (long i = 0; i < vertex_count; ++i) {
-    nextDataLine();
-    const long number = lines.number();
+// The data lines after an OFF header, one vertex or face at a time.
+class OffDataLines {
+ public:
+  OffDataLines(const std::string& path, const OffHeader& header, ContentLines& lines)
+      : path_(path), header_(header), lines_(lines), header_lines_(lines.taken()) {}
+
+  /// The next data line; throws when the file ends before the header's counts are met.
+  const std::string& next() {
+    if (!lines_.next(line_)) {
+      throw InputError(path_, "OFF header claims " + std::to_string(header_.vertex_count) +
+                                  " vertices and " + std::to_string(header_.face_count) +
+                                  " faces but the file holds " +
+                                  std::to_string(lines_.taken() - header_lines_) + " data lines");
+    }
+    return line_;
+  }
+  long number() const { return lines_.number(); }  ///< 1-based number of the line last returned
+
+ private:
+  const std::string& path_;
+  const OffHeader& header_;
+  ContentLines& lines_;
+  long header_lines_;
+  std::string line_;
+};
+
+// Copies the vertices to `out`, divided by their fourth coordinate in a homogeneous OFF.
+void copyOffVertices(const std::string& path, const OffHeader& header, OffDataLines& data,
+                     std::ostream& out) {
+  for (long i = 0; i < header.vertex_count; ++i) {
+    const std::string& line = data.next();
+    const long number = data.number();
     const char* cursor = line.c_str();
     double x[4] = {0.0, 0.0, 0.0, 1.0};
-    for (int k = 0; k < (homogeneous ? 4 : 3); ++k) {
+    for (int k = 0; k < (header.homogeneous ? 4 : 3); ++k) {
       char* end = nullptr;
       x[k] = std::strtod(cursor, &end);
       if (end == cursor) {
         throw InputError(path, "vertex " + std::to_string(i) + " (line " + std::to_string(number) +
-                                   "): expected " + (homogeneous ? "4" : "3") + " coordinates");
+                                   "): expected " + (header.homogeneous ? "4" : "3") +
+                                   " coordinates");
       }
       cursor = end;
     }
     out << x[0] / x[3] << ' ' << x[1] / x[3] << ' ' << x[2] / x[3] << '\n';
   }
+}
+
+// Copies the faces to `out`, each checked for a polygon assimp reads and indices in range;
+// returns the number of triangles they make.
+long copyOffFaces(const std::string& path, const OffHeader& header, OffDataLines& data,
+                  std::ostream& out) {
   long triangles = 0;
-  for (long f = 0; f < face_count; ++f) {
-    nextDataLine();
-    const long number = lines.number();
-    std::istringstream face(line);
+  for (long f = 0; f < header.face_count; ++f) {
+    std::istringstream face(data.next());
+    const long number = data.number();
     long n = -1;
     face >> n;
     if (!face || n < 1) {
@@ -247,7 +287,7 @@ AssimpInput checkOff(const std::string& path, const LoadOptions& options) {
     out << n;
     for (long k = 0; k < n; ++k) {
       long index = -1;
-      if (!(face >> index) || index < 0 || index >= vertex_count) {
+      if (!(face >> index) || index < 0 || index >= header.vertex_count) {
         throw InputError(path, "face " + std::to_string(f) + " (line " + std::to_string(number) +
                                    "): missing or out-of-range vertex index");
       }
@@ -256,6 +296,26 @@ AssimpInput checkOff(const std::string& path, const LoadOptions& options) {
     out << '\n';
     triangles += std::max(0L, n - 2);
   }
+  return triangles;
+}
+
+}  // namespace
+
+// assimp's OFF reader takes comment lines inside the face list for faces and drops as many real
+// faces from the end (CGAL writes such comments), clamps out-of-range indices and skips
+// polygons of more than 9 vertices. So the file is checked here and handed to assimp as a
+// plain OFF without comments.
+AssimpInput checkOff(const std::string& path, const LoadOptions& options) {
+  const std::string text = readFile(path);
+  ContentLines lines(text);
+  const OffHeader header = readOffHeader(path, lines);
+  checkOffCounts(path, header, options);
+  OffDataLines data(path, header, lines);
+  std::ostringstream out;
+  out.precision(17);
+  out << "OFF\n" << header.vertex_count << ' ' << header.face_count << " 0\n";
+  copyOffVertices(path, header, data, out);
+  const long triangles = copyOffFaces(path, header, data, out);
   if (triangles > options.max_triangles) {
     throw InputError(path, "too many triangles: " + std::to_string(triangles) + " (limit " +
                                std::to_string(options.max_triangles) + ")");
