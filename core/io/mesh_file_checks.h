@@ -1,6 +1,6 @@
-// Checks of STL, OFF and PLY files before assimp reads them: assimp believes their headers and
-// counts, and returns a wrong mesh or a vague message when they lie. Each check either throws
-// an InputError that says what is wrong, or says how to read the file.
+// Checks of STL and OFF files before assimp reads them (PLY files: ply_file_check.h): assimp
+// believes their headers and counts, and returns a wrong mesh or a vague message when they lie.
+// Each check either throws an InputError that says what is wrong, or says how to read the file.
 #pragma once
 
 #include <cstdint>
@@ -26,8 +26,5 @@ AssimpInput checkStl(const std::string& path, std::uintmax_t size, const LoadOpt
 
 /// Checks an OFF file and hands it on as a plain OFF without comments.
 AssimpInput checkOff(const std::string& path, const LoadOptions& options);
-
-/// Walks a PLY file's data against its header's counts and types.
-AssimpInput checkPly(const std::string& path, std::uintmax_t size, const LoadOptions& options);
 
 }  // namespace dk::mesh_io

@@ -24,6 +24,7 @@
 #include "core/io/mesh_file_checks.h"
 #include "core/io/mesh_file_reading.h"
 #include "core/io/obj_reader.h"
+#include "core/io/ply_file_check.h"
 #include "core/mesh/mesh_repair.h"
 #include "core/util/errors.h"
 
