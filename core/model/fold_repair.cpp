@@ -101,6 +101,138 @@ std::vector<char> foldedOnSurface(const NodeNeighbors& nb, const SurfaceQuery& s
   return folded;
 }
 
+// The nodes the projection rounds work on: those within `ring` hops of a violated node.
+struct FoldRegion {
+  std::vector<char> contains;  // per node
+  std::vector<int> nodes;      // in the order they joined, until sorted
+};
+
+// Adds the nodes within `ring` hops of node i to the region.
+void growRegion(const NodeNeighbors& nb, int i, int ring, FoldRegion& region) {
+  std::vector<int> frontier{i}, next;
+  for (int hop = 0; hop <= ring; ++hop) {
+    next.clear();
+    for (int j : frontier) {
+      if (!region.contains[j]) {
+        region.contains[j] = 1;
+        region.nodes.push_back(j);
+      }
+      if (hop < ring)
+        for (int k = 0; k < 3; ++k) next.push_back(nb(j, k));
+    }
+    frontier.swap(next);
+  }
+}
+
+// Each node of the region below the margin asks its movable neighbours for the least move that
+// lifts its cosine to the margin: c . N is affine in each neighbour's position (normalGradient,
+// tangent to the surface). `move` sums the moves asked of each node of the region and its
+// neighbours, `count` says how many.
+void askForMoves(const NodeNeighbors& nb, const SurfaceQuery& surface,
+                 const std::vector<char>& fixed, const Points& x,
+                 const std::vector<NodeState>& state, const std::vector<int>& region,
+                 const FoldRepairOptions& o, Points& move, std::vector<int>& count) {
+  for (int j : region) {
+    move.row(j).setZero();
+    count[j] = 0;
+    for (int k = 0; k < 3; ++k) {
+      move.row(nb(j, k)).setZero();
+      count[nb(j, k)] = 0;
+    }
+  }
+  for (int j : region) {
+    if (fixed[j] || state[j].cosine >= o.margin) continue;
+    const NodeState& s = state[j];
+    const double deficit = o.margin * s.normal.norm() - s.normal.dot(s.surface);
+    Eigen::Vector3d gradient[3];
+    double norm2 = 0.0;
+    for (int k = 0; k < 3; ++k) {
+      gradient[k] = normalGradient(nb, x, j, k, s.surface);
+      if (!fixed[nb(j, k)]) norm2 += gradient[k].squaredNorm();
+    }
+    // A collapsed ring (zero area) has no direction to grow in by the deficit alone.
+    const double h = spacing(nb, x, j);
+    const double lift = s.normal.norm() < 1e-3 * h * h ? o.margin * h * h : deficit;
+    if (norm2 > 0.0)
+      for (int k = 0; k < 3; ++k) {
+        const int a = nb(j, k);
+        if (fixed[a]) continue;
+        move.row(a) += (lift / norm2) * gradient[k].transpose();
+        ++count[a];
+      }
+    // A folded node may also move itself to where the surface faces its way: next to a
+    // crease or a thin rim that the spacing cannot follow, a face agreeing with its normal
+    // is often within reach, straight below it along that normal.
+    if (s.cosine < 0.0 && s.normal.norm() > 0.0) {
+      const Eigen::Vector3d u = s.normal.normalized();
+      const RayHit hit = surface.castRay(x.row(j).transpose() + 0.5 * h * u, -u, 0.0, h);
+      if (hit.hit && hit.normal.dot(u) > 0.0) {
+        move.row(j) += (hit.point - x.row(j).transpose()).transpose();
+        ++count[j];
+      }
+    }
+  }
+}
+
+// The nodes of the region and their neighbours that were asked to move, ascending; their counts
+// are negated (listed once).
+std::vector<int> movedNodes(const NodeNeighbors& nb, const std::vector<int>& region,
+                            std::vector<int>& count) {
+  std::vector<int> moved;
+  for (int j : region)
+    for (int k = -1; k < 3; ++k) {
+      const int a = k < 0 ? j : nb(j, k);
+      if (count[a] > 0) {
+        moved.push_back(a);
+        count[a] = -count[a];  // listed once
+      }
+    }
+  std::sort(moved.begin(), moved.end());
+  return moved;
+}
+
+// Moves each of `moved` by the mean of the moves asked of it, made tangent to its surface normal
+// and capped at max_step spacings, and projects it back onto the surface; a node whose
+// projection fails stays where it was.
+void applyMoves(const NodeNeighbors& nb, const SurfaceQuery& surface,
+                const std::vector<NodeState>& state, const std::vector<int>& moved,
+                const Points& move, const std::vector<int>& count, const FoldRepairOptions& o,
+                Points& x) {
+  Points next = x;
+#pragma omp parallel for schedule(static)
+  for (int m = 0; m < static_cast<int>(moved.size()); ++m) {
+    const int a = moved[m];
+    const Eigen::Vector3d na = state[a].surface;
+    Eigen::Vector3d d = move.row(a).transpose() / static_cast<double>(-count[a]);
+    d -= d.dot(na) * na;
+    const double h = spacing(nb, x, a), len = d.norm();
+    if (len > o.max_step * h) d *= o.max_step * h / len;
+    Eigen::Vector3d p;
+    if (projectBack(surface, x.row(a).transpose() + d, na, h, d.norm() + kOnSurface, &p))
+      next.row(a) = p;
+  }
+  x.swap(next);
+}
+
+// Re-evaluates the nodes whose state the moves changed: the moved nodes (their surface normal)
+// and their neighbours (their normals). Returns them, ascending.
+std::vector<int> updateStates(const NodeNeighbors& nb, const SurfaceQuery& surface,
+                              const std::vector<char>& fixed, const Points& x,
+                              const std::vector<int>& moved, std::vector<NodeState>& state) {
+  std::vector<int> touched;
+  for (int a : moved) {
+    touched.push_back(a);
+    for (int k = 0; k < 3; ++k) touched.push_back(nb(a, k));
+  }
+  std::sort(touched.begin(), touched.end());
+  touched.erase(std::unique(touched.begin(), touched.end()), touched.end());
+#pragma omp parallel for schedule(static)
+  for (int m = 0; m < static_cast<int>(touched.size()); ++m)
+    state[touched[m]] =
+        evaluate(nb, surface, x, touched[m], fixed[touched[m]] ? kAnywhere : kOnSurface);
+  return touched;
+}
+
 // Step 1 of repairFolds: the projection rounds.
 FoldRepairReport projectFolds(const NodeNeighbors& nb, const SurfaceQuery& surface,
                               const std::vector<char>& fixed, Points& x,
@@ -112,119 +244,27 @@ FoldRepairReport projectFolds(const NodeNeighbors& nb, const SurfaceQuery& surfa
   for (int i = 0; i < n; ++i)
     state[i] = evaluate(nb, surface, x, i, fixed[i] ? kAnywhere : kOnSurface);
   auto violated = [&](int i) { return !fixed[i] && state[i].cosine < 0.0; };
-  std::vector<char> in_region(n, 0);
-  std::vector<int> region;
-  // Adds the nodes within o.ring hops of node i to the region.
-  auto grow = [&](int i) {
-    std::vector<int> frontier{i}, next;
-    for (int hop = 0; hop <= o.ring; ++hop) {
-      next.clear();
-      for (int j : frontier) {
-        if (!in_region[j]) {
-          in_region[j] = 1;
-          region.push_back(j);
-        }
-        if (hop < o.ring)
-          for (int k = 0; k < 3; ++k) next.push_back(nb(j, k));
-      }
-      frontier.swap(next);
-    }
-  };
+  FoldRegion region{std::vector<char>(n, 0), {}};
   for (int i = 0; i < n; ++i)
     if (violated(i)) {
       ++report.folded_before;
-      grow(i);
+      growRegion(nb, i, o.ring, region);
     }
   if (report.folded_before == 0) return report;
 
   Points move(n, 3);
   std::vector<int> count(n, 0);
   for (report.rounds = 0; report.rounds < o.max_rounds; ++report.rounds) {
-    std::sort(region.begin(), region.end());  // a fixed order: the sums are reproducible
+    std::sort(region.nodes.begin(),
+              region.nodes.end());  // a fixed order: the sums are reproducible
     bool any = false;
-    for (int j : region) any = any || violated(j);
+    for (int j : region.nodes) any = any || violated(j);
     if (!any) break;
-    // Each node of the region below the margin asks its movable neighbours for the least
-    // move that lifts its cosine to the margin: c . N is affine in each neighbour's position
-    // (normalGradient, tangent to the surface).
-    for (int j : region) {
-      move.row(j).setZero();
-      count[j] = 0;
-      for (int k = 0; k < 3; ++k) {
-        move.row(nb(j, k)).setZero();
-        count[nb(j, k)] = 0;
-      }
-    }
-    for (int j : region) {
-      if (fixed[j] || state[j].cosine >= o.margin) continue;
-      const NodeState& s = state[j];
-      const double deficit = o.margin * s.normal.norm() - s.normal.dot(s.surface);
-      Eigen::Vector3d gradient[3];
-      double norm2 = 0.0;
-      for (int k = 0; k < 3; ++k) {
-        gradient[k] = normalGradient(nb, x, j, k, s.surface);
-        if (!fixed[nb(j, k)]) norm2 += gradient[k].squaredNorm();
-      }
-      // A collapsed ring (zero area) has no direction to grow in by the deficit alone.
-      const double h = spacing(nb, x, j);
-      const double lift = s.normal.norm() < 1e-3 * h * h ? o.margin * h * h : deficit;
-      if (norm2 > 0.0)
-        for (int k = 0; k < 3; ++k) {
-          const int a = nb(j, k);
-          if (fixed[a]) continue;
-          move.row(a) += (lift / norm2) * gradient[k].transpose();
-          ++count[a];
-        }
-      // A folded node may also move itself to where the surface faces its way: next to a
-      // crease or a thin rim that the spacing cannot follow, a face agreeing with its normal
-      // is often within reach, straight below it along that normal.
-      if (s.cosine < 0.0 && s.normal.norm() > 0.0) {
-        const Eigen::Vector3d u = s.normal.normalized();
-        const RayHit hit = surface.castRay(x.row(j).transpose() + 0.5 * h * u, -u, 0.0, h);
-        if (hit.hit && hit.normal.dot(u) > 0.0) {
-          move.row(j) += (hit.point - x.row(j).transpose()).transpose();
-          ++count[j];
-        }
-      }
-    }
-    std::vector<int> moved;
-    for (int j : region)
-      for (int k = -1; k < 3; ++k) {
-        const int a = k < 0 ? j : nb(j, k);
-        if (count[a] > 0) {
-          moved.push_back(a);
-          count[a] = -count[a];  // listed once
-        }
-      }
-    std::sort(moved.begin(), moved.end());
-    Points next = x;
-#pragma omp parallel for schedule(static)
-    for (int m = 0; m < static_cast<int>(moved.size()); ++m) {
-      const int a = moved[m];
-      const Eigen::Vector3d na = state[a].surface;
-      Eigen::Vector3d d = move.row(a).transpose() / static_cast<double>(-count[a]);
-      d -= d.dot(na) * na;
-      const double h = spacing(nb, x, a), len = d.norm();
-      if (len > o.max_step * h) d *= o.max_step * h / len;
-      Eigen::Vector3d p;
-      if (projectBack(surface, x.row(a).transpose() + d, na, h, d.norm() + kOnSurface, &p))
-        next.row(a) = p;
-    }
-    x.swap(next);
-    // The moved nodes change their own surface normal and their neighbours' normals.
-    std::vector<int> touched;
-    for (int a : moved) {
-      touched.push_back(a);
-      for (int k = 0; k < 3; ++k) touched.push_back(nb(a, k));
-    }
-    std::sort(touched.begin(), touched.end());
-    touched.erase(std::unique(touched.begin(), touched.end()), touched.end());
-#pragma omp parallel for schedule(static)
-    for (int m = 0; m < static_cast<int>(touched.size()); ++m)
-      state[touched[m]] =
-          evaluate(nb, surface, x, touched[m], fixed[touched[m]] ? kAnywhere : kOnSurface);
-    for (int a : touched)
-      if (violated(a) && !in_region[a]) grow(a);
+    askForMoves(nb, surface, fixed, x, state, region.nodes, o, move, count);
+    const std::vector<int> moved = movedNodes(nb, region.nodes, count);
+    applyMoves(nb, surface, state, moved, move, count, o, x);
+    for (int a : updateStates(nb, surface, fixed, x, moved, state))
+      if (violated(a) && !region.contains[a]) growRegion(nb, a, o.ring, region);
   }
   for (int i = 0; i < n; ++i) report.folded_after += violated(i);
   return report;
