@@ -337,29 +337,42 @@ struct Renderer::Impl {
                               static_cast<GLsizei>(instances));
   }
 
-  cv::Mat render(const Scene& scene, const Camera& camera, int width, int height) {
+  void checkImageSize(int width, int height) const {
     if (width < 1 || height < 1 || width > max_renderbuffer_size ||
         height > max_renderbuffer_size) {
       throw std::invalid_argument("renderer: image size " + std::to_string(width) + "x" +
                                   std::to_string(height) + " outside [1, " +
                                   std::to_string(max_renderbuffer_size) + "]");
     }
-    const auto prepare_start = Clock::now();
-    // Flattening validates the scene, so bad input throws before any GL state changes.
-    SceneGeometry geometry = buildSceneGeometry(scene);
-    context->makeCurrent();
-    resizeTargets(width, height);
+  }
 
-    const Eigen::Matrix4d view_d = camera.viewMatrix(width, height);
+  // The camera's matrices for one frame.
+  struct FrameMatrices {
+    Eigen::Matrix4d view_d;      // world -> eye
+    Eigen::Matrix4f view;        // view_d, as the shaders take it
+    Eigen::Matrix4f projection;  // eye -> clip, y flipped
+  };
+
+  static FrameMatrices frameMatrices(const Camera& camera, int width, int height) {
+    FrameMatrices frame;
+    frame.view_d = camera.viewMatrix(width, height);
     // Flipping y in clip space makes GL's bottom-up rows come out top-down, as images are
     // stored, so the read needs no flip; it also mirrors the winding, hence GL_CW below.
     Eigen::Matrix4d flip_y = Eigen::Matrix4d::Identity();
     flip_y(1, 1) = -1.0;
     const Eigen::Matrix4d projection_d = flip_y * camera.projectionMatrix(width, height);
-    const Eigen::Matrix4f view = toFloat(view_d);
-    const Eigen::Matrix4f projection = toFloat(projection_d);
+    frame.view = toFloat(frame.view_d);
+    frame.projection = toFloat(projection_d);
+    return frame;
+  }
 
-    std::array<std::vector<GlyphInstance>, 3> sphere_levels;
+  using SphereLevels = std::array<std::vector<GlyphInstance>, 3>;
+
+  // The sphere instances by the unit sphere they are drawn with, coarser the smaller their
+  // image.
+  static SphereLevels spheresByDetail(const SceneGeometry& geometry, const Camera& camera,
+                                      const Eigen::Matrix4d& view_d, int width, int height) {
+    SphereLevels sphere_levels;
     const double pixels_per_unit_at_depth_one =
         0.5 * height * camera.projectionMatrix(width, height)(1, 1);
     for (const GlyphInstance& sphere : geometry.glyphs[kGlyphSphere]) {
@@ -373,7 +386,10 @@ struct Renderer::Impl {
                                                               : 2;
       sphere_levels[static_cast<size_t>(level)].push_back(sphere);
     }
+    return sphere_levels;
+  }
 
+  void uploadGeometry(const SceneGeometry& geometry, const SphereLevels& sphere_levels) const {
     upload(mesh_vertex_buffer, geometry.mesh_vertices);
     for (size_t level = 0; level < 3; ++level)
       upload(spheres[level].instance_buffer, sphere_levels[level]);
@@ -382,9 +398,10 @@ struct Renderer::Impl {
     upload(box.instance_buffer, geometry.glyphs[kGlyphBox]);
     upload(screen_quad.instance_buffer, geometry.screen_segments);
     upload(screen_disc.instance_buffer, geometry.screen_points);
-    timings.prepare_ms = millisecondsSince(prepare_start);
+  }
 
-    const auto draw_start = Clock::now();
+  // Binds and clears the draw target and sets the state the opaque passes draw with.
+  void beginFrame(int width, int height) const {
     gl->BindFramebuffer(GL_FRAMEBUFFER, draw_framebuffer);
     const GLenum color_attachment = GL_COLOR_ATTACHMENT0;
     gl->DrawBuffers(1, &color_attachment);
@@ -400,10 +417,13 @@ struct Renderer::Impl {
     gl->Disable(GL_CULL_FACE);
     gl->FrontFace(GL_CW);
     if (options.samples > 1) gl->Enable(GL_MULTISAMPLE);
+  }
 
-    // Opaque meshes.
+  // Draws the opaque meshes; returns the translucent ones, in scene order, for the last pass.
+  std::vector<const MeshDraw*> drawOpaqueMeshes(const SceneGeometry& geometry,
+                                                const FrameMatrices& frame) const {
     std::vector<const MeshDraw*> transparent;
-    setCommonUniforms(mesh_program, view, projection);
+    setCommonUniforms(mesh_program, frame.view, frame.projection);
     gl->BindVertexArray(mesh_vertex_array);
     for (const MeshDraw& draw : geometry.mesh_draws) {
       if (draw.opacity >= 1.0f) {
@@ -412,9 +432,12 @@ struct Renderer::Impl {
         transparent.push_back(&draw);
       }
     }
+    return transparent;
+  }
 
-    // Glyphs.
-    setCommonUniforms(glyph_program, view, projection);
+  void drawGlyphs(const SceneGeometry& geometry, const SphereLevels& sphere_levels,
+                  const FrameMatrices& frame) const {
+    setCommonUniforms(glyph_program, frame.view, frame.projection);
     gl->Uniform1f(glyph_program.uniform("uOpacity"), 1.0f);
     gl->Uniform1f(glyph_program.uniform("uWireframeWidth"), 0.0f);
     gl->Uniform3f(glyph_program.uniform("uWireframeColor"), 0.0f, 0.0f, 0.0f);
@@ -423,52 +446,58 @@ struct Renderer::Impl {
     drawInstanced(cylinder, geometry.glyphs[kGlyphCylinder].size());
     drawInstanced(cone, geometry.glyphs[kGlyphCone].size());
     drawInstanced(box, geometry.glyphs[kGlyphBox].size());
+  }
 
-    // Pixel-sized segments and points.
-    setCommonUniforms(screen_program, view, projection);
+  // Pixel-sized segments and points.
+  void drawScreenInstances(const SceneGeometry& geometry, const FrameMatrices& frame, int width,
+                           int height) const {
+    setCommonUniforms(screen_program, frame.view, frame.projection);
     gl->Uniform2f(screen_program.uniform("uViewportPixels"), static_cast<float>(width),
                   static_cast<float>(height));
     gl->Uniform1f(screen_program.uniform("uDepthBias"), kScreenDepthBias);
     drawInstanced(screen_quad, geometry.screen_segments.size());
     drawInstanced(screen_disc, geometry.screen_points.size());
+  }
 
-    // Transparent meshes last, farthest first, without writing depth so that all of them show
-    // through each other. Back faces before front faces gives convex shells the right order.
-    if (!transparent.empty()) {
-      std::stable_sort(
-          transparent.begin(), transparent.end(), [&](const MeshDraw* a, const MeshDraw* b) {
-            return (view_d * a->center.homogeneous()).z() < (view_d * b->center.homogeneous()).z();
-          });
-      setCommonUniforms(mesh_program, view, projection);
-      gl->BindVertexArray(mesh_vertex_array);
-      gl->Enable(GL_BLEND);
-      gl->BlendFuncSeparate(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA, GL_ONE, GL_ONE_MINUS_SRC_ALPHA);
-      gl->DepthMask(GL_FALSE);
-      gl->Enable(GL_CULL_FACE);
-      for (const MeshDraw* draw : transparent) {
-        gl->CullFace(GL_FRONT);
-        drawMesh(*draw);
-        gl->CullFace(GL_BACK);
-        drawMesh(*draw);
-      }
-      gl->Disable(GL_CULL_FACE);
-      gl->DepthMask(GL_TRUE);
-      gl->Disable(GL_BLEND);
+  // Transparent meshes last, farthest first, without writing depth so that all of them show
+  // through each other. Back faces before front faces gives convex shells the right order.
+  void drawTransparentMeshes(std::vector<const MeshDraw*>& transparent,
+                             const FrameMatrices& frame) const {
+    if (transparent.empty()) return;
+    const Eigen::Matrix4d& view_d = frame.view_d;
+    std::stable_sort(
+        transparent.begin(), transparent.end(), [&](const MeshDraw* a, const MeshDraw* b) {
+          return (view_d * a->center.homogeneous()).z() < (view_d * b->center.homogeneous()).z();
+        });
+    setCommonUniforms(mesh_program, frame.view, frame.projection);
+    gl->BindVertexArray(mesh_vertex_array);
+    gl->Enable(GL_BLEND);
+    gl->BlendFuncSeparate(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA, GL_ONE, GL_ONE_MINUS_SRC_ALPHA);
+    gl->DepthMask(GL_FALSE);
+    gl->Enable(GL_CULL_FACE);
+    for (const MeshDraw* draw : transparent) {
+      gl->CullFace(GL_FRONT);
+      drawMesh(*draw);
+      gl->CullFace(GL_BACK);
+      drawMesh(*draw);
     }
-    gl->BindVertexArray(0);
+    gl->Disable(GL_CULL_FACE);
+    gl->DepthMask(GL_TRUE);
+    gl->Disable(GL_BLEND);
+  }
 
-    GLuint read_framebuffer = draw_framebuffer;
-    if (options.samples > 1) {
-      gl->BindFramebuffer(GL_READ_FRAMEBUFFER, draw_framebuffer);
-      gl->BindFramebuffer(GL_DRAW_FRAMEBUFFER, resolve_framebuffer);
-      gl->BlitFramebuffer(0, 0, width, height, 0, 0, width, height, GL_COLOR_BUFFER_BIT,
-                          GL_NEAREST);
-      read_framebuffer = resolve_framebuffer;
-    }
-    gl->Finish();
-    timings.draw_ms = millisecondsSince(draw_start);
+  // Resolves the multisampled target into the single-sample one; returns the framebuffer to
+  // read the picture from.
+  GLuint resolve(int width, int height) const {
+    if (options.samples <= 1) return draw_framebuffer;
+    gl->BindFramebuffer(GL_READ_FRAMEBUFFER, draw_framebuffer);
+    gl->BindFramebuffer(GL_DRAW_FRAMEBUFFER, resolve_framebuffer);
+    gl->BlitFramebuffer(0, 0, width, height, 0, 0, width, height, GL_COLOR_BUFFER_BIT, GL_NEAREST);
+    return resolve_framebuffer;
+  }
 
-    const auto read_start = Clock::now();
+  // The picture in `read_framebuffer`, as BGR.
+  cv::Mat readBack(GLuint read_framebuffer, int width, int height) {
     // RGBA matches the renderbuffer, so llvmpipe copies rows as they are (0.08 ms at 1024^2,
     // against 0.7 ms for a GL_BGR read that swizzles pixel by pixel); OpenCV then drops alpha
     // and swaps channels in 0.1 ms.
@@ -479,6 +508,35 @@ struct Renderer::Impl {
     gl->ReadPixels(0, 0, width, height, GL_RGBA, GL_UNSIGNED_BYTE, readback.data);
     cv::Mat image;
     cv::cvtColor(readback, image, cv::COLOR_RGBA2BGR);
+    return image;
+  }
+
+  cv::Mat render(const Scene& scene, const Camera& camera, int width, int height) {
+    checkImageSize(width, height);
+    const auto prepare_start = Clock::now();
+    // Flattening validates the scene, so bad input throws before any GL state changes.
+    SceneGeometry geometry = buildSceneGeometry(scene);
+    context->makeCurrent();
+    resizeTargets(width, height);
+    const FrameMatrices frame = frameMatrices(camera, width, height);
+    const SphereLevels sphere_levels =
+        spheresByDetail(geometry, camera, frame.view_d, width, height);
+    uploadGeometry(geometry, sphere_levels);
+    timings.prepare_ms = millisecondsSince(prepare_start);
+
+    const auto draw_start = Clock::now();
+    beginFrame(width, height);
+    std::vector<const MeshDraw*> transparent = drawOpaqueMeshes(geometry, frame);
+    drawGlyphs(geometry, sphere_levels, frame);
+    drawScreenInstances(geometry, frame, width, height);
+    drawTransparentMeshes(transparent, frame);
+    gl->BindVertexArray(0);
+    const GLuint read_framebuffer = resolve(width, height);
+    gl->Finish();
+    timings.draw_ms = millisecondsSince(draw_start);
+
+    const auto read_start = Clock::now();
+    cv::Mat image = readBack(read_framebuffer, width, height);
     timings.readback_ms = millisecondsSince(read_start);
     // The resolve left the single-sample target bound for drawing; rebind the multisampled one
     // for both reading and drawing so nothing issued later lands, un-anti-aliased, in the
