@@ -46,7 +46,8 @@ void analyzeStages(benchmark::State& state, const std::string& mesh) {
   for (const auto& [stage, ms] : sum)
     state.counters[stage + "_ms"] = ms / static_cast<double>(state.iterations());
   state.counters["grasp_stages_ms"] =
-      (sum["kernels"] + sum["safety"] + sum["search"]) / static_cast<double>(state.iterations());
+      (sum["kernels"] + sum["safety"] + sum["features"] + sum["search"]) /
+      static_cast<double>(state.iterations());
   state.counters["pairs_evaluated"] = static_cast<double>(evaluated);
   state.counters["pruning_ratio"] = evaluated > 0 ? static_cast<double>(total) / evaluated : 0.0;
   state.counters["peak_rss_mb"] = peakRssMb();

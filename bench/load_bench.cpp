@@ -3,11 +3,10 @@
 // 16k-triangle YCB sugar box:
 //   Read      readMeshFile: parse (assimp), merge, triangulate, checks; no welding
 //   Clean     cleanMesh on the soup Read returns: weld, degenerate and duplicate faces, compact
-//   Load      loadMesh = Read + Clean + report
-//   Repair    repairOrientation on the loaded mesh
+//   Repair    repairOrientation on the cleaned mesh
 //   Topology  analyzeTopology on the repaired mesh
-//   Pipeline  loadMesh + repairOrientation + analyzeTopology, as the analysis runs them (its
-//             "load" stage; budget 80 ms for the bunny)
+//   Load      loadMesh = Read + Clean + Repair + Topology + report, the analysis's "load"
+//             stage (budget 80 ms for the bunny)
 // Run single-threaded (OMP_NUM_THREADS=1); CPU time is the figure to quote on a shared machine.
 #include <benchmark/benchmark.h>
 
@@ -53,6 +52,31 @@ void BM_Clean(benchmark::State& state) {
   label(state, mesh);
 }
 
+// The cleaned mesh, before its orientation is repaired.
+dk::TriangleMesh cleanedMesh(const benchmark::State& state) {
+  dk::TriangleMesh mesh = dk::readMeshFile(meshPath(state)).mesh;
+  dk::cleanMesh(mesh, dk::LoadOptions{}.weld_tolerance);
+  return mesh;
+}
+
+void BM_Repair(benchmark::State& state) {
+  const dk::TriangleMesh cleaned = cleanedMesh(state);
+  dk::TriangleMesh mesh;
+  for (auto _ : state) {
+    state.PauseTiming();
+    mesh = cleaned;
+    state.ResumeTiming();
+    benchmark::DoNotOptimize(dk::repairOrientation(mesh));
+  }
+  label(state, mesh);
+}
+
+void BM_Topology(benchmark::State& state) {
+  const dk::TriangleMesh mesh = dk::loadMesh(meshPath(state)).mesh;
+  for (auto _ : state) benchmark::DoNotOptimize(dk::analyzeTopology(mesh));
+  label(state, mesh);
+}
+
 void BM_Load(benchmark::State& state) {
   const std::string path = meshPath(state);
   dk::LoadedMesh loaded;
@@ -63,43 +87,12 @@ void BM_Load(benchmark::State& state) {
   label(state, loaded.mesh);
 }
 
-void BM_Repair(benchmark::State& state) {
-  const dk::TriangleMesh loaded = dk::loadMesh(meshPath(state)).mesh;
-  dk::TriangleMesh mesh;
-  for (auto _ : state) {
-    state.PauseTiming();
-    mesh = loaded;
-    state.ResumeTiming();
-    benchmark::DoNotOptimize(dk::repairOrientation(mesh));
-  }
-  label(state, mesh);
-}
-
-void BM_Topology(benchmark::State& state) {
-  dk::TriangleMesh mesh = dk::loadMesh(meshPath(state)).mesh;
-  dk::repairOrientation(mesh);
-  for (auto _ : state) benchmark::DoNotOptimize(dk::analyzeTopology(mesh));
-  label(state, mesh);
-}
-
-void BM_Pipeline(benchmark::State& state) {
-  const std::string path = meshPath(state);
-  dk::LoadedMesh loaded;
-  for (auto _ : state) {
-    loaded = dk::loadMesh(path);
-    benchmark::DoNotOptimize(dk::repairOrientation(loaded.mesh));
-    benchmark::DoNotOptimize(dk::analyzeTopology(loaded.mesh));
-  }
-  label(state, loaded.mesh);
-}
-
 // Arguments index kMeshes.
 BENCHMARK(BM_Read)->DenseRange(0, 1)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_Clean)->DenseRange(0, 1)->Unit(benchmark::kMillisecond);
-BENCHMARK(BM_Load)->DenseRange(0, 1)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_Repair)->DenseRange(0, 1)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_Topology)->DenseRange(0, 1)->Unit(benchmark::kMillisecond);
-BENCHMARK(BM_Pipeline)->DenseRange(0, 1)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_Load)->DenseRange(0, 1)->Unit(benchmark::kMillisecond);
 
 }  // namespace
 

@@ -171,11 +171,8 @@ class PairsReader : public nlohmann::json_sax<nlohmann::json> {
   bool start_array(std::size_t) override {
     if (skip_ > 0 || skipping()) return enterSkip();
     switch (context()) {
-      case Context::kRoot:
-        seen_pairs_ = true;
-        stack_.push_back(Context::kPairs);
-        return true;
-      case Context::kRootObject:
+      case Context::kRoot:        // the bare array of pairs
+      case Context::kRootObject:  // {"pairs": [...]}
         seen_pairs_ = true;
         stack_.push_back(Context::kPairs);
         return true;
