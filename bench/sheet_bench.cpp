@@ -6,8 +6,11 @@
 #include <chrono>
 #include <memory>
 
-#include "app/figures/figure_scenes.h"
 #include "app/figures/figure_sheet.h"
+#include "app/figures/object_display.h"
+#include "app/figures/panel.h"
+#include "app/figures/sheet_panels.h"
+#include "app/figures/view_axes.h"
 #include "app/pipeline/analysis.h"
 #include "render/image/image_io.h"
 

@@ -9,6 +9,9 @@
 #include <regex>
 #include <set>
 
+#include "app/figures/figure_cameras.h"
+#include "app/figures/object_display.h"
+#include "app/figures/sheet_panels.h"
 #include "app/files/output_files.h"
 #include "core/util/errors.h"
 #include "render/image/color_bar.h"

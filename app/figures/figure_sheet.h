@@ -8,7 +8,8 @@
 #include <string>
 #include <vector>
 
-#include "app/figures/figure_scenes.h"
+#include "app/figures/panel.h"
+#include "app/figures/view_axes.h"
 #include "app/pipeline/analysis.h"
 #include "render/gl/gl_context.h"
 #include "render/gl/renderer.h"

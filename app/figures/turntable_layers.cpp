@@ -5,6 +5,12 @@
 #include <filesystem>
 #include <optional>
 
+#include "app/figures/figure_style.h"
+#include "app/figures/figure_text.h"
+#include "app/figures/grasp_pose.h"
+#include "app/figures/kernel_regions.h"
+#include "app/figures/safety_rings.h"
+#include "app/figures/scalar_coloring.h"
 #include "core/util/errors.h"
 
 namespace dk {

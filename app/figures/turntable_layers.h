@@ -5,7 +5,8 @@
 #include <string>
 #include <vector>
 
-#include "app/figures/figure_scenes.h"
+#include "app/figures/object_display.h"
+#include "app/figures/panel.h"
 #include "app/pipeline/analysis.h"
 #include "render/image/color_bar.h"
 #include "render/scene/scene.h"

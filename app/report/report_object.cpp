@@ -5,7 +5,9 @@
 #include <regex>
 #include <system_error>
 
-#include "app/figures/figure_scenes.h"
+#include "app/figures/object_display.h"
+#include "app/figures/sheet_panels.h"
+#include "app/figures/view_axes.h"
 #include "app/files/analysis_files.h"
 #include "app/files/output_files.h"
 #include "app/report/object_summary.h"

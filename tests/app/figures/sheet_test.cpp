@@ -15,8 +15,11 @@
 #include <set>
 #include <sstream>
 
-#include "app/figures/figure_scenes.h"
 #include "app/figures/figure_sheet.h"
+#include "app/figures/figure_style.h"
+#include "app/figures/object_display.h"
+#include "app/figures/sheet_panels.h"
+#include "app/figures/view_axes.h"
 #include "app/pipeline/analysis.h"
 #include "core/util/errors.h"
 #include "render/scene/colormaps.h"

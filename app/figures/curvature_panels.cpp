@@ -1,0 +1,107 @@
+// The surface's shape around contacts: 06/07/08-cone-curvature-J and 09-safety-wavefronts.
+#include <algorithm>
+#include <cstdio>
+#include <string>
+
+#include "app/figures/figure_cameras.h"
+#include "app/figures/figure_style.h"
+#include "app/figures/figure_text.h"
+#include "app/figures/safety_rings.h"
+#include "app/figures/scalar_coloring.h"
+#include "app/figures/sheet_panels.h"
+#include "render/scene/colormaps.h"
+
+namespace dk {
+
+namespace {
+
+using render::Rgb;
+using Vec3 = Eigen::Vector3d;
+
+}  // namespace
+
+Panel coneCurvaturePanel(const Analysis& a, const ObjectDisplay& d, int order) {
+  Panel panel;
+  char name[32];
+  std::snprintf(name, sizeof name, "%02d-cone-curvature-%d",
+                order == 2   ? 6
+                : order == 5 ? 7
+                             : 8,
+                order);
+  panel.name = name;
+  panel.title = "Cone curvature CC" + subscript(order) + " (Fig. 8)";
+  const Eigen::MatrixXd& cc = a.model.cone_curvature;
+  if (order < 1 || order > cc.cols()) {
+    panel.views.push_back(plainObjectView(d));
+    panel.notes.push_back("CC" + subscript(order) + " was not computed (max order " +
+                          std::to_string(cc.cols()) + ")");
+    return panel;
+  }
+  const ScalarColoring coloring = *coneCurvatureColoring(a, d, order);
+  PanelView view;
+  render::Mesh mesh = d.mesh;
+  mesh.vertex_colors = coloring.vertex_colors;
+  view.scene.meshes.push_back(std::move(mesh));
+  view.camera = objectCamera(d);
+  view.fit_points = d.fit_points;
+  panel.views.push_back(std::move(view));
+  panel.color_bar = coloring.color_bar;
+  if (!coloring.summary.empty()) panel.notes.push_back(coloring.summary);
+  if (d.uncovered_faces > 0) panel.legend.emplace_back(render::noneColor(), "not reached by TR");
+  return panel;
+}
+
+Panel safetyWavefrontsPanel(const Analysis& a, const ObjectDisplay& d) {
+  Panel panel;
+  panel.name = "09-safety-wavefronts";
+  panel.title = "Safety distance: complete wave-fronts (Fig. 9)";
+  const auto& top = a.grasps.search.top;
+  if (top.empty()) {
+    panel.views.push_back(plainObjectView(d));
+    panel.notes.emplace_back(kNoGraspNote);
+    return panel;
+  }
+  const Grasp& g = top.front();
+  const auto& complete_order = a.grasps.safety.complete_order;
+  const int jmax_all =
+      std::max(complete_order[static_cast<size_t>(g.p)], complete_order[static_cast<size_t>(g.q)]);
+  for (int node : {g.p, g.q}) {
+    const int label = a.grasps.snr.node_kernel[static_cast<size_t>(node)];
+    PanelView view;
+    render::Colors colors(d.mesh.triangles.rows(), 3);
+    const std::vector<int> labels = carryLabelsToFaces(d, a.grasps.snr.node_kernel);
+    for (size_t f = 0; f < labels.size(); ++f) {
+      const Rgb c = labels[f] == -2      ? uncoveredColor()
+                    : labels[f] == label ? lighten(kernelColor(label), 0.4f)
+                                         : Rgb(0.8f, 0.8f, 0.8f);
+      colors.row(static_cast<Eigen::Index>(f)) = c.transpose();
+    }
+    view.scene.meshes.push_back(coloredObject(d, colors));
+    const double reach = addSafetyRings(view.scene, a, node, 2.0, true, jmax_all);
+    const double contact_radius = 0.3 * nodeSpacing(a);
+    view.scene.spheres.push_back({nodePosition(a, node), contact_radius, contactColor()});
+    const Vec3 normal = nodeNormal(a, node).normalized();
+    view.camera =
+        render::Camera(nodePosition(a, node), std::max(1.15 * reach, 3.0 * nodeSpacing(a)));
+    view.camera.lookAlong(-normal, imageUpFor(normal, d.axes));
+    const int jmax = a.grasps.safety.complete_order[static_cast<size_t>(node)];
+    const double rho = a.grasps.safety.rho[static_cast<size_t>(node)];
+    view.caption = std::string(node == g.p ? "P" : "Q") + " (node " + std::to_string(node) + ", " +
+                   kernelName(label) + "): j_max = " + std::to_string(jmax) +
+                   ", \u03c1 = " + fixedText(rho, 3);
+    panel.views.push_back(std::move(view));
+  }
+  panel.color_bar = safetyOrderBar(jmax_all);
+  panel.legend = {{Rgb(0, 0, 0), "WF_jmax: last complete"},
+                  {Rgb(0.55f, 0.55f, 0.55f), "first incomplete"},
+                  {Rgb(0.12f, 0.12f, 0.12f), "its nodes of another label"},
+                  {contactColor(), "contact"}};
+  panel.notes.push_back(
+      "best grasp: WF_j complete when all its nodes carry the contact's "
+      "kernel; \u03c1 = distance to WF_jmax (unit), \u03c1(P,Q) = " +
+      fixedText(g.quality.features.rho, 3) + " = " +
+      significantText(a.normalization.lengthToInput(g.quality.features.rho)) + " input units");
+  return panel;
+}
+
+}  // namespace dk

@@ -1,0 +1,28 @@
+// The figures' palette: colours with one meaning in every panel, candidate and turntable.
+#pragma once
+
+#include "render/scene/scene.h"
+
+namespace dk {
+
+render::Rgb contactColor();    ///< contact spheres P and Q (saturated red)
+render::Rgb foldedColor();     ///< folded TR nodes (magenta)
+render::Rgb bridgingColor();   ///< bridging TR nodes (orange)
+render::Rgb objectColor();     ///< the object where nothing is mapped onto it
+render::Rgb uncoveredColor();  ///< object parts TR does not reach (pale grey)
+
+/// Kernel `kernel`'s colour (a categorical colour); noneColor() for a node in no kernel (< 0).
+render::Rgb kernelColor(int kernel);
+/// `color` moved towards white by `amount` in [0, 1].
+render::Rgb lighten(const render::Rgb& color, float amount);
+/// The i-th of six strong colours, repeating, for the kernel-pair panel's grasps.
+render::Rgb pairColor(int i);
+
+render::Rgb normalColor();     ///< contact normal arrows (blue)
+render::Rgb pqLineColor();     ///< the line PQ between the contacts (near black)
+render::Rgb gripperColor();    ///< the parallel gripper glyph (slate grey)
+render::Rgb inputWireColor();  ///< the input mesh's edges over the plain object (dark)
+render::Rgb modelWireColor();  ///< TR's 3-connected graph over the fit distance (light)
+render::Rgb votedColor();      ///< TI nodes with votes in no kernel (grey)
+
+}  // namespace dk

@@ -1,0 +1,44 @@
+// Numbers and names as the figures print them: a true minus sign, degrees, percentages,
+// subscripts, kernel names and the grasp's feature and factor lines.
+#pragma once
+
+#include <string>
+
+#include "core/grasp/pair_features.h"
+
+namespace dk {
+
+/// The note of a panel whose subject needs a grasp when there is none.
+inline constexpr const char* kNoGraspNote = "no grasp: no force-closure pair between two kernels";
+
+/// `s` with a leading '-' replaced by a true minus sign (U+2212).
+std::string withTrueMinus(std::string s);
+
+/// `value` with `digits` significant digits (as %.*g), true minus sign.
+std::string significantText(double value, int digits = 3);
+
+/// `value` with `decimals` digits after the point (as %.*f), true minus sign.
+std::string fixedText(double value, int decimals);
+
+/// An angle given in radians, printed in degrees with one decimal and a degree sign.
+std::string degreesText(double radians);
+
+/// A percentage with one decimal and a percent sign.
+std::string percentText(double percent);
+
+/// n >= 0 in Unicode subscript digits, for captions (WF₃, CC₂).
+std::string subscript(int n);
+
+/// A kernel's name: "k3" for id 3, "none" for a negative id (a node in no kernel).
+std::string kernelName(int kernel);
+
+/// The last component of `path` ("bunny.obj"), for titles.
+std::string fileName(const std::string& path);
+
+/// The six features of a pair: τ, σ, α (degrees), λ, χ, ρ.
+std::string featureLine(const PairFeatures& features);
+
+/// The quality F and its six factors: "F = ... = Fτ ... · Fσ ... · ...".
+std::string factorLine(const PairQuality& quality);
+
+}  // namespace dk

@@ -1,0 +1,165 @@
+// The votes and the Direction Kernels, on TI and on the object: 03-votes, 04-kernels-sphere and
+// 05-kernel-regions.
+#include <algorithm>
+#include <cmath>
+#include <string>
+
+#include "app/figures/figure_cameras.h"
+#include "app/figures/figure_style.h"
+#include "app/figures/figure_text.h"
+#include "app/figures/kernel_regions.h"
+#include "app/figures/sheet_panels.h"
+#include "render/scene/colormaps.h"
+
+namespace dk {
+
+namespace {
+
+using render::Rgb;
+using Vec3 = Eigen::Vector3d;
+
+}  // namespace
+
+Panel votesPanel(const Analysis& a, const ObjectDisplay& d) {
+  Panel panel;
+  panel.name = "03-votes";
+  panel.title = "Votes g on TI (Figs. 4, 5b)";
+  const TessellatedSphere& ti = a.model.sphere;
+  const std::vector<int>& g = a.grasps.snr.votes;
+  const int n = ti.nodeCount();
+  const int g_max = g.empty() ? 1 : std::max(1, *std::max_element(g.begin(), g.end()));
+  // Each TI node is a triangle of G: its cell, coloured by g; a spike out of it as long as g.
+  render::Scene scene;
+  render::Mesh primal;
+  primal.vertices = ti.primal.vertices;
+  primal.triangles = ti.primal.triangles;
+  primal.face_colors.resize(n, 3);
+  primal.shading = render::Shading::kFlat;
+  primal.wireframe_width = n <= 5120 ? 0.6f : 0.0f;
+  primal.wireframe_color = Rgb(0.72f, 0.72f, 0.72f);
+  int voted = 0, arg_max = 0;
+  for (int j = 0; j < n; ++j) {
+    const int votes = g[static_cast<size_t>(j)];
+    if (votes > g[static_cast<size_t>(arg_max)]) arg_max = j;
+    const double t = static_cast<double>(votes) / g_max;
+    primal.face_colors.row(j) =
+        (votes > 0 ? render::viridis(t) : Rgb(0.95f, 0.95f, 0.95f)).transpose();
+    if (votes <= 0) continue;
+    ++voted;
+    render::Segment spike;
+    spike.a = ti.directions.row(j).transpose();
+    spike.b = (1.0 + 0.28 * t) * spike.a;
+    spike.width = 1.0 + 3.0 * std::sqrt(t);
+    spike.color = render::viridis(t);
+    scene.segments.push_back(spike);
+  }
+  scene.meshes.push_back(std::move(primal));
+  const double radius = 1.3;
+  for (bool opposite : {false, true}) {
+    PanelView view;
+    view.scene = scene;
+    view.camera = sphereCamera(d, opposite, radius);
+    view.caption = opposite ? "far side" : "as the object view";
+    panel.views.push_back(std::move(view));
+  }
+  render::ColorBarOptions bar;
+  bar.colormap = render::Colormap::kViridis;
+  bar.range = {0.0, static_cast<double>(g_max)};
+  bar.label = "votes g";
+  panel.color_bar = bar;
+  panel.notes.push_back(
+      "each TR node votes for the TI direction nearest its normal (\u00a72.2); "
+      "\u03a3g = n = " +
+      std::to_string(n));
+  panel.notes.push_back(std::to_string(voted) + " of " + std::to_string(n) +
+                        " TI nodes have votes; largest g = " + std::to_string(g_max) + " (node " +
+                        std::to_string(arg_max) + ")");
+  return panel;
+}
+
+Panel kernelSpherePanel(const Analysis& a, const ObjectDisplay& d) {
+  Panel panel;
+  panel.name = "04-kernels-sphere";
+  panel.title = "Direction Kernels on TI (Fig. 5c)";
+  const TessellatedSphere& ti = a.model.sphere;
+  const SimplifiedNormalRepresentation& snr = a.grasps.snr;
+  const int n = ti.nodeCount();
+  render::Scene scene;
+  render::Mesh primal;
+  primal.vertices = ti.primal.vertices;
+  primal.triangles = ti.primal.triangles;
+  primal.face_colors.resize(n, 3);
+  for (int j = 0; j < n; ++j) {
+    const int k = snr.ti_node_kernel[static_cast<size_t>(j)];
+    const Rgb c = k >= 0                                  ? kernelColor(k)
+                  : snr.votes[static_cast<size_t>(j)] > 0 ? votedColor()
+                                                          : Rgb(0.95f, 0.95f, 0.95f);
+    primal.face_colors.row(j) = c.transpose();
+  }
+  primal.shading = render::Shading::kFlat;
+  primal.wireframe_width = n <= 5120 ? 0.6f : 0.0f;
+  primal.wireframe_color = Rgb(0.6f, 0.6f, 0.6f);
+  scene.meshes.push_back(std::move(primal));
+  for (const DirectionKernel& k : snr.kernels) {
+    render::Arrow arrow;
+    arrow.origin = k.normal;
+    arrow.direction = k.normal;
+    arrow.length = 0.3;
+    arrow.color = kernelColor(k.id);
+    arrow.shaft_radius = 0.012;
+    scene.arrows.push_back(arrow);
+  }
+  for (bool opposite : {false, true}) {
+    PanelView view;
+    view.scene = scene;
+    view.camera = sphereCamera(d, opposite, 1.32);
+    const Vec3 to_eye = -view.camera.direction();
+    int labelled = 0;
+    for (const DirectionKernel& k : snr.kernels) {
+      if (labelled >= kNamedKernels || k.amplitude_percent < 1.0) break;
+      if (k.normal.dot(to_eye) < 0.25) continue;
+      view.labels.push_back({1.36 * k.normal,
+                             kernelName(k.id) + " " + percentText(k.amplitude_percent),
+                             Rgb(0.1f, 0.1f, 0.1f)});
+      ++labelled;
+    }
+    view.caption = opposite ? "far side" : "as the object view";
+    panel.views.push_back(std::move(view));
+  }
+  panel.legend = kernelLegend(a);
+  panel.legend.emplace_back(votedColor(), "votes, no kernel");
+  double total = 0;
+  for (const DirectionKernel& k : snr.kernels) total += k.amplitude_percent;
+  panel.notes.push_back(std::to_string(snr.kernels.size()) + " kernels hold " + percentText(total) +
+                        " of the votes; amplitude m(k) in % of n (eq. 3), arrows: normals (eq. 4)");
+  return panel;
+}
+
+Panel kernelRegionsPanel(const Analysis& a, const ObjectDisplay& d) {
+  Panel panel;
+  panel.name = "05-kernel-regions";
+  panel.title = "Kernel regions on the object (Figs. 5d, 6b)";
+  const render::Colors colors = kernelRegionColors(a, d);
+  for (bool opposite : {false, true}) {
+    PanelView view;
+    view.scene.meshes.push_back(coloredObject(d, colors));
+    view.camera = opposite ? oppositeCamera(d) : objectCamera(d);
+    view.fit_points = d.fit_points;
+    const Vec3 to_eye = -view.camera.direction();
+    for (const SurfaceLabel& label : kernelRegionLabels(a))
+      if (label.normal.dot(to_eye) >= 0.3) view.labels.push_back(label.label);
+    view.caption = opposite ? "far side" : "front";
+    panel.views.push_back(std::move(view));
+  }
+  panel.legend = kernelLegend(a);
+  panel.legend.push_back({render::noneColor(), "no kernel"});
+  if (d.uncovered_faces > 0) panel.legend.emplace_back(uncoveredColor(), "not reached by TR");
+  int in_kernel = 0;
+  for (int k : a.grasps.snr.node_kernel) in_kernel += k >= 0;
+  panel.notes.push_back(std::to_string(a.grasps.snr.kernels.size()) + " kernels; " +
+                        std::to_string(in_kernel) + " of " + std::to_string(a.model.nodeCount()) +
+                        " TR nodes lie in a region (the others are never contacts)");
+  return panel;
+}
+
+}  // namespace dk

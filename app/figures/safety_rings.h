@@ -1,0 +1,32 @@
+// The safety wave-fronts around a contact as the figures draw them (Fig. 9): WF_1 ... WF_jmax
+// coloured by order, the last complete one marked, and the first incomplete one with the nodes
+// that break it.
+#pragma once
+
+#include <optional>
+
+#include "app/pipeline/analysis.h"
+#include "render/image/color_bar.h"
+#include "render/scene/scene.h"
+
+namespace dk {
+
+/// Adds WF_1 ... WF_jmax around TR node `node` to `scene`, coloured by order (viridis over
+/// 1 ... color_max_order, so that two contacts share one colour bar), WF_jmax thick and black,
+/// lines `line_px` wide; with `show_breaks` also the first incomplete front, its nodes of
+/// another label as dark spheres. The rings are lifted off the surface along the node normals
+/// so that they are not lost in it. Returns the radius they reach.
+double addSafetyRings(render::Scene& scene, const Analysis& analysis, int node, double line_px,
+                      bool show_breaks, int color_max_order);
+
+/// The colour bar of the safety rings' orders WF_1 ... WF_jmax (viridis), nullopt below 2.
+std::optional<render::ColorBarOptions> safetyOrderBar(int jmax);
+
+/// Adds the best grasp's safety wave-fronts to `scene` as 09-safety-wavefronts draws them
+/// around each contact (WF_1 ... WF_jmax, the first incomplete front and its nodes of another
+/// label, the contact as a sphere), lines `line_px` wide. Returns the colour bar of the orders
+/// (nullopt when j_max < 2); adds nothing without a grasp.
+std::optional<render::ColorBarOptions> addSafetyLayer(render::Scene& scene,
+                                                      const Analysis& analysis, double line_px);
+
+}  // namespace dk
