@@ -6,8 +6,8 @@
 #include "app/figures/figure_cameras.h"
 #include "app/figures/figure_style.h"
 #include "app/figures/figure_text.h"
+#include "app/figures/node_scalars.h"
 #include "app/figures/safety_rings.h"
-#include "app/figures/scalar_coloring.h"
 #include "app/figures/sheet_panels.h"
 #include "render/scene/colormaps.h"
 
@@ -30,23 +30,22 @@ Panel coneCurvaturePanel(const Analysis& a, const ObjectDisplay& d, int order) {
                 order);
   panel.name = name;
   panel.title = "Cone curvature CC" + subscript(order) + " (Fig. 8)";
-  const Eigen::MatrixXd& cc = a.model.cone_curvature;
-  if (order < 1 || order > cc.cols()) {
+  const std::optional<NodeScalar> cc = coneCurvatureScalar(a, order);
+  if (!cc) {
     panel.views.push_back(plainObjectView(d));
     panel.notes.push_back("CC" + subscript(order) + " was not computed (max order " +
-                          std::to_string(cc.cols()) + ")");
+                          std::to_string(a.model.cone_curvature.cols()) + ")");
     return panel;
   }
-  const ScalarColoring coloring = *coneCurvatureColoring(a, d, order);
   PanelView view;
   render::Mesh mesh = d.mesh;
-  mesh.vertex_colors = coloring.vertex_colors;
+  mesh.vertex_colors = vertexColors(d, *cc);
   view.scene.meshes.push_back(std::move(mesh));
   view.camera = objectCamera(d);
   view.fit_points = d.fit_points;
   panel.views.push_back(std::move(view));
-  panel.color_bar = coloring.color_bar;
-  if (!coloring.summary.empty()) panel.notes.push_back(coloring.summary);
+  panel.color_bar = cc->color_bar;
+  if (!cc->summary.empty()) panel.notes.push_back(cc->summary);
   if (d.uncovered_faces > 0) panel.legend.emplace_back(render::noneColor(), "not reached by TR");
   return panel;
 }
@@ -65,6 +64,7 @@ Panel safetyWavefrontsPanel(const Analysis& a, const ObjectDisplay& d) {
   const auto& complete_order = a.grasps.safety.complete_order;
   const int jmax_all =
       std::max(complete_order[static_cast<size_t>(g.p)], complete_order[static_cast<size_t>(g.q)]);
+  const render::ColorBarOptions order_scale = safetyOrderScale(jmax_all);
   for (int node : {g.p, g.q}) {
     const int label = a.grasps.snr.node_kernel[static_cast<size_t>(node)];
     PanelView view;
@@ -77,7 +77,7 @@ Panel safetyWavefrontsPanel(const Analysis& a, const ObjectDisplay& d) {
       colors.row(static_cast<Eigen::Index>(f)) = c.transpose();
     }
     view.scene.meshes.push_back(coloredObject(d, colors));
-    const double reach = addSafetyRings(view.scene, a, node, 2.0, true, jmax_all);
+    const double reach = addSafetyRings(view.scene, a, node, 2.0, true, order_scale);
     const double contact_radius = 0.3 * nodeSpacing(a);
     view.scene.spheres.push_back({nodePosition(a, node), contact_radius, contactColor()});
     const Vec3 normal = nodeNormal(a, node).normalized();
@@ -92,9 +92,9 @@ Panel safetyWavefrontsPanel(const Analysis& a, const ObjectDisplay& d) {
     panel.views.push_back(std::move(view));
   }
   panel.color_bar = safetyOrderBar(jmax_all);
-  panel.legend = {{Rgb(0, 0, 0), "WF_jmax: last complete"},
-                  {Rgb(0.55f, 0.55f, 0.55f), "first incomplete"},
-                  {Rgb(0.12f, 0.12f, 0.12f), "its nodes of another label"},
+  panel.legend = {{lastCompleteColor(), "WF_jmax: last complete"},
+                  {incompleteColor(), "first incomplete"},
+                  {breakColor(), "its nodes of another label"},
                   {contactColor(), "contact"}};
   panel.notes.push_back(
       "best grasp: WF_j complete when all its nodes carry the contact's "

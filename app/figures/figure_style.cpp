@@ -31,5 +31,17 @@ Rgb inputWireColor() { return Rgb(0.18f, 0.18f, 0.2f); }
 // Light: it lies over viridis, which is dark where the fit is good.
 Rgb modelWireColor() { return Rgb(0.82f, 0.82f, 0.85f); }
 Rgb votedColor() { return Rgb(0.7f, 0.7f, 0.7f); }
+Rgb unvotedColor() { return Rgb(0.95f, 0.95f, 0.95f); }
+Rgb lastCompleteColor() { return Rgb(0.0f, 0.0f, 0.0f); }
+Rgb incompleteColor() { return Rgb(0.55f, 0.55f, 0.55f); }
+Rgb breakColor() { return Rgb(0.12f, 0.12f, 0.12f); }
+
+render::Colors mapThroughBar(const Eigen::VectorXd& values, const render::ColorBarOptions& bar) {
+  return render::mapScalars(bar.colormap, values, bar.range);
+}
+
+Rgb mapThroughBar(double value, const render::ColorBarOptions& bar) {
+  return render::mapScalar(bar.colormap, value, bar.range);
+}
 
 }  // namespace dk

@@ -72,7 +72,7 @@ Panel graspPanel(const Analysis& a, const ObjectDisplay& d, int rank) {
                   {normalColor(), "normals"},
                   {gripperColor(), "gripper (opened)"},
                   {render::viridis(0.5), "safety rings WF\u2081\u2026"},
-                  {Rgb(0, 0, 0), "WF_jmax (last complete)"}};
+                  {lastCompleteColor(), "WF_jmax (last complete)"}};
   return panel;
 }
 

@@ -158,8 +158,9 @@ GraspLayer addGraspLayer(render::Scene& scene, const Analysis& a, const ObjectDi
     const auto& order = a.grasps.safety.complete_order;
     const int max_order =
         std::max(order[static_cast<size_t>(g.p)], order[static_cast<size_t>(g.q)]);
-    addSafetyRings(scene, a, g.p, 1.5, false, max_order);
-    addSafetyRings(scene, a, g.q, 1.5, false, max_order);
+    const render::ColorBarOptions order_scale = safetyOrderScale(max_order);
+    addSafetyRings(scene, a, g.p, 1.5, false, order_scale);
+    addSafetyRings(scene, a, g.q, 1.5, false, order_scale);
   }
   GraspLayer layer;
   layer.p_unit = pose.p;

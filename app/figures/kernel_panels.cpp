@@ -28,6 +28,10 @@ Panel votesPanel(const Analysis& a, const ObjectDisplay& d) {
   const std::vector<int>& g = a.grasps.snr.votes;
   const int n = ti.nodeCount();
   const int g_max = g.empty() ? 1 : std::max(1, *std::max_element(g.begin(), g.end()));
+  render::ColorBarOptions bar;
+  bar.colormap = render::Colormap::kViridis;
+  bar.range = {0.0, static_cast<double>(g_max)};
+  bar.label = "votes g";
   // Each TI node is a triangle of G: its cell, coloured by g; a spike out of it as long as g.
   render::Scene scene;
   render::Mesh primal;
@@ -41,16 +45,16 @@ Panel votesPanel(const Analysis& a, const ObjectDisplay& d) {
   for (int j = 0; j < n; ++j) {
     const int votes = g[static_cast<size_t>(j)];
     if (votes > g[static_cast<size_t>(arg_max)]) arg_max = j;
-    const double t = static_cast<double>(votes) / g_max;
-    primal.face_colors.row(j) =
-        (votes > 0 ? render::viridis(t) : Rgb(0.95f, 0.95f, 0.95f)).transpose();
+    const Rgb color = votes > 0 ? mapThroughBar(static_cast<double>(votes), bar) : unvotedColor();
+    primal.face_colors.row(j) = color.transpose();
     if (votes <= 0) continue;
     ++voted;
+    const double t = static_cast<double>(votes) / g_max;
     render::Segment spike;
     spike.a = ti.directions.row(j).transpose();
     spike.b = (1.0 + 0.28 * t) * spike.a;
     spike.width = 1.0 + 3.0 * std::sqrt(t);
-    spike.color = render::viridis(t);
+    spike.color = color;
     scene.segments.push_back(spike);
   }
   scene.meshes.push_back(std::move(primal));
@@ -62,10 +66,6 @@ Panel votesPanel(const Analysis& a, const ObjectDisplay& d) {
     view.caption = opposite ? "far side" : "as the object view";
     panel.views.push_back(std::move(view));
   }
-  render::ColorBarOptions bar;
-  bar.colormap = render::Colormap::kViridis;
-  bar.range = {0.0, static_cast<double>(g_max)};
-  bar.label = "votes g";
   panel.color_bar = bar;
   panel.notes.push_back(
       "each TR node votes for the TI direction nearest its normal (\u00a72.2); "
@@ -93,7 +93,7 @@ Panel kernelSpherePanel(const Analysis& a, const ObjectDisplay& d) {
     const int k = snr.ti_node_kernel[static_cast<size_t>(j)];
     const Rgb c = k >= 0                                  ? kernelColor(k)
                   : snr.votes[static_cast<size_t>(j)] > 0 ? votedColor()
-                                                          : Rgb(0.95f, 0.95f, 0.95f);
+                                                          : unvotedColor();
     primal.face_colors.row(j) = c.transpose();
   }
   primal.shading = render::Shading::kFlat;

@@ -7,8 +7,8 @@
 #include "app/figures/figure_cameras.h"
 #include "app/figures/figure_style.h"
 #include "app/figures/figure_text.h"
+#include "app/figures/node_scalars.h"
 #include "app/figures/sheet_panels.h"
-#include "render/scene/colormaps.h"
 
 namespace dk {
 
@@ -74,13 +74,13 @@ Panel modelPanel(const Analysis& a, const ObjectDisplay& d) {
   const FitQuality& q = model.fit.quality;
   const int n = model.nodeCount();
   const TriangleMesh tr = triangulatePatches(model.sphere, model.positions());
+  // TR's vertices are its nodes: the node values colour them directly, without carrying.
+  NodeScalar fit = fitDistanceScalar(a);
+  fit.color_bar.label = "fit distance";  // the unit is in the notes
   render::Mesh mesh;
   mesh.vertices = tr.vertices;
   mesh.triangles = tr.triangles;
-  Eigen::VectorXd distance(n);
-  for (int i = 0; i < n; ++i) distance[i] = model.fit.node_distance[static_cast<size_t>(i)];
-  const render::ScalarRange range{0.0, std::max(q.max_distance, 0.01)};
-  mesh.vertex_colors = render::mapScalars(render::Colormap::kViridis, distance, range);
+  mesh.vertex_colors = mapThroughBar(fit.node_values, fit.color_bar);
   PanelView view;
   view.scene.meshes.push_back(std::move(mesh));
   // The 3-connected graph: each node to its three neighbours.
@@ -107,11 +107,7 @@ Panel modelPanel(const Analysis& a, const ObjectDisplay& d) {
   view.camera = objectCamera(d);
   view.fit_points = model.positions();
   panel.views.push_back(std::move(view));
-  render::ColorBarOptions bar;
-  bar.colormap = render::Colormap::kViridis;
-  bar.range = range;
-  bar.label = "fit distance";
-  panel.color_bar = bar;
+  panel.color_bar = fit.color_bar;
   panel.legend = {{foldedColor(), "folded: " + std::to_string(q.folded_nodes)},
                   {bridgingColor(), "bridging: " + std::to_string(q.bridging_nodes)}};
   panel.notes.push_back(

@@ -9,7 +9,6 @@
 #include "app/figures/figure_style.h"
 #include "app/figures/object_display.h"
 #include "core/model/wave_fronts.h"
-#include "render/scene/colormaps.h"
 
 namespace dk {
 
@@ -57,8 +56,22 @@ std::vector<int> ringOrder(const Analysis& a, int center, const std::vector<int>
 
 }  // namespace
 
+render::ColorBarOptions safetyOrderScale(int max_order) {
+  render::ColorBarOptions scale;
+  scale.colormap = render::Colormap::kViridis;
+  scale.range = {1.0, static_cast<double>(max_order)};
+  scale.label = "order j";
+  scale.target_ticks = std::min(max_order, 6);
+  return scale;
+}
+
+std::optional<render::ColorBarOptions> safetyOrderBar(int max_order) {
+  if (max_order < 2) return std::nullopt;  // WF_1 ... WF_jmax-1 in viridis; WF_jmax is black
+  return safetyOrderScale(max_order);
+}
+
 double addSafetyRings(render::Scene& scene, const Analysis& a, int node, double line_px,
-                      bool show_breaks, int color_max_order) {
+                      bool show_breaks, const render::ColorBarOptions& order_scale) {
   const SafetyRings rings = safetyRings(a, node);
   const double lift = 0.3 * nodeSpacing(a);
   const int label = a.grasps.snr.node_kernel[static_cast<size_t>(node)];
@@ -73,11 +86,10 @@ double addSafetyRings(render::Scene& scene, const Analysis& a, int node, double 
     for (int m : ring) reach = std::max(reach, (nodePosition(a, m) - nodePosition(a, node)).norm());
     const bool complete = order <= jmax;
     if (!complete && !show_breaks) continue;
-    const Rgb color =
-        !complete ? Rgb(0.55f, 0.55f, 0.55f)
-        : order == jmax
-            ? Rgb(0.0f, 0.0f, 0.0f)
-            : render::viridis(color_max_order > 1 ? (order - 1.0) / (color_max_order - 1.0) : 0.0);
+    // An order below jmax lies inside the scale: jmax is at most the scale's end.
+    const Rgb color = !complete       ? incompleteColor()
+                      : order == jmax ? lastCompleteColor()
+                                      : mapThroughBar(static_cast<double>(order), order_scale);
     const double width = order == jmax ? 2.2 * line_px : (complete ? line_px : 0.6 * line_px);
     for (size_t k = 0; k < ring.size() && ring.size() > 1; ++k) {
       render::Segment s;
@@ -90,20 +102,10 @@ double addSafetyRings(render::Scene& scene, const Analysis& a, int node, double 
     if (!complete) {
       for (int m : ring)
         if (a.grasps.snr.node_kernel[static_cast<size_t>(m)] != label)
-          scene.spheres.push_back({lifted(m), 0.22 * nodeSpacing(a), Rgb(0.12f, 0.12f, 0.12f)});
+          scene.spheres.push_back({lifted(m), 0.22 * nodeSpacing(a), breakColor()});
     }
   }
   return reach;
-}
-
-std::optional<render::ColorBarOptions> safetyOrderBar(int jmax) {
-  if (jmax < 2) return std::nullopt;  // WF_1 ... WF_jmax-1 in viridis; WF_jmax is black
-  render::ColorBarOptions bar;
-  bar.colormap = render::Colormap::kViridis;
-  bar.range = {1.0, static_cast<double>(jmax)};
-  bar.label = "order j";
-  bar.target_ticks = std::min(jmax, 6);
-  return bar;
 }
 
 std::optional<render::ColorBarOptions> addSafetyLayer(render::Scene& scene, const Analysis& a,
@@ -114,8 +116,9 @@ std::optional<render::ColorBarOptions> addSafetyLayer(render::Scene& scene, cons
   const auto& complete_order = a.grasps.safety.complete_order;
   const int jmax_all =
       std::max(complete_order[static_cast<size_t>(g.p)], complete_order[static_cast<size_t>(g.q)]);
+  const render::ColorBarOptions order_scale = safetyOrderScale(jmax_all);
   for (int node : {g.p, g.q}) {
-    addSafetyRings(scene, a, node, line_px, true, jmax_all);
+    addSafetyRings(scene, a, node, line_px, true, order_scale);
     scene.spheres.push_back({nodePosition(a, node), 0.3 * nodeSpacing(a), contactColor()});
   }
   return safetyOrderBar(jmax_all);

@@ -11,16 +11,19 @@
 
 namespace dk {
 
-/// Adds WF_1 ... WF_jmax around TR node `node` to `scene`, coloured by order (viridis over
-/// 1 ... color_max_order, so that two contacts share one colour bar), WF_jmax thick and black,
-/// lines `line_px` wide; with `show_breaks` also the first incomplete front, its nodes of
-/// another label as dark spheres. The rings are lifted off the surface along the node normals
-/// so that they are not lost in it. Returns the radius they reach.
-double addSafetyRings(render::Scene& scene, const Analysis& analysis, int node, double line_px,
-                      bool show_breaks, int color_max_order);
+/// The rings' colours by order: viridis over WF_1 ... WF_max_order, labelled "order j". Two
+/// contacts' rings share one scale (the larger j_max of the two) and so one colour bar.
+render::ColorBarOptions safetyOrderScale(int max_order);
 
-/// The colour bar of the safety rings' orders WF_1 ... WF_jmax (viridis), nullopt below 2.
-std::optional<render::ColorBarOptions> safetyOrderBar(int jmax);
+/// safetyOrderScale as a colour bar, nullopt below 2 (WF_jmax itself is black, not on the bar).
+std::optional<render::ColorBarOptions> safetyOrderBar(int max_order);
+
+/// Adds WF_1 ... WF_jmax around TR node `node` to `scene`, coloured through `order_scale`,
+/// WF_jmax thick and black, lines `line_px` wide; with `show_breaks` also the first incomplete
+/// front, its nodes of another label as dark spheres. The rings are lifted off the surface
+/// along the node normals so that they are not lost in it. Returns the radius they reach.
+double addSafetyRings(render::Scene& scene, const Analysis& analysis, int node, double line_px,
+                      bool show_breaks, const render::ColorBarOptions& order_scale);
 
 /// Adds the best grasp's safety wave-fronts to `scene` as 09-safety-wavefronts draws them
 /// around each contact (WF_1 ... WF_jmax, the first incomplete front and its nodes of another

@@ -9,8 +9,8 @@
 #include "app/figures/figure_text.h"
 #include "app/figures/grasp_pose.h"
 #include "app/figures/kernel_regions.h"
+#include "app/figures/node_scalars.h"
 #include "app/figures/safety_rings.h"
-#include "app/figures/scalar_coloring.h"
 #include "core/util/errors.h"
 
 namespace dk {
@@ -100,6 +100,11 @@ TurntableScene buildTurntableScene(const Analysis& a, const ObjectDisplay& d,
   std::vector<render::Points> extra_fit;
   std::optional<render::ColorBarOptions> safety_bar;
   const auto& top = a.grasps.search.top;
+  // A scalar layer: the object's vertices in its colours, its colour bar in the caption.
+  const auto colorObjectBy = [&](const NodeScalar& scalar) {
+    object.vertex_colors = vertexColors(d, scalar);
+    out.color_bars.push_back(scalar.color_bar);
+  };
   for (const TurntableLayer& layer : layers) {
     switch (layer.kind) {
       case TurntableLayerKind::kKernels: {
@@ -116,21 +121,18 @@ TurntableScene buildTurntableScene(const Analysis& a, const ObjectDisplay& d,
         break;
       }
       case TurntableLayerKind::kConeCurvature: {
-        const std::optional<ScalarColoring> coloring = coneCurvatureColoring(a, d, layer.order);
-        if (!coloring)
+        const std::optional<NodeScalar> cc = coneCurvatureScalar(a, layer.order);
+        if (!cc)
           throw UsageError("--layers " + layer.name + ": cone curvature was computed up to order " +
                            std::to_string(a.model.cone_curvature.cols()));
-        object.vertex_colors = coloring->vertex_colors;
-        out.color_bars.push_back(coloring->color_bar);
+        colorObjectBy(*cc);
         names.push_back("cone curvature CC" + subscript(layer.order));
         details.push_back("CC" + subscript(layer.order) +
                           " carried from TR: convex > 0 red, concave < 0 blue");
         break;
       }
       case TurntableLayerKind::kFit: {
-        const ScalarColoring coloring = fitDistanceColoring(a, d);
-        object.vertex_colors = coloring.vertex_colors;
-        out.color_bars.push_back(coloring.color_bar);
+        colorObjectBy(fitDistanceScalar(a));
         names.push_back("fit distance");
         const FitQuality& q = a.model.fit.quality;
         details.push_back("fit distance node to S: mean " + format("%.3g", q.mean_distance) +
