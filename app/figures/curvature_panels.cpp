@@ -6,6 +6,7 @@
 #include "app/figures/figure_cameras.h"
 #include "app/figures/figure_style.h"
 #include "app/figures/figure_text.h"
+#include "app/figures/kernel_regions.h"
 #include "app/figures/node_scalars.h"
 #include "app/figures/safety_rings.h"
 #include "app/figures/sheet_panels.h"
@@ -17,6 +18,28 @@ namespace {
 
 using render::Rgb;
 using Vec3 = Eigen::Vector3d;
+
+// A view facing the contact at `node`: the object with the contact's kernel region tinted, the
+// other regions grey, its safety rings and the contact.
+PanelView contactSafetyView(const Analysis& a, const ObjectDisplay& d, const Grasp& g, int node,
+                            const render::ColorBarOptions& order_scale) {
+  const int label = a.grasps.snr.node_kernel[static_cast<size_t>(node)];
+  PanelView view;
+  const render::Colors colors = kernelFaceColors(a, d, [&](int k) {
+    return k == label ? lighten(kernelColor(label), 0.4f) : Rgb(0.8f, 0.8f, 0.8f);
+  });
+  view.scene.meshes.push_back(coloredObject(d, colors));
+  const double reach = addContactSafety(view.scene, a, node, 2.0, order_scale);
+  const Vec3 normal = nodeNormal(a, node).normalized();
+  view.camera = render::Camera(nodePosition(a, node), std::max(1.15 * reach, 3.0 * nodeSpacing(a)));
+  view.camera.lookAlong(-normal, imageUpFor(normal, d.axes));
+  const int jmax = a.grasps.safety.complete_order[static_cast<size_t>(node)];
+  const double rho = a.grasps.safety.rho[static_cast<size_t>(node)];
+  view.caption = std::string(node == g.p ? "P" : "Q") + " (node " + std::to_string(node) + ", " +
+                 kernelName(label) + "): j_max = " + std::to_string(jmax) +
+                 ", \u03c1 = " + fixedText(rho, 3);
+  return view;
+}
 
 }  // namespace
 
@@ -37,13 +60,9 @@ Panel coneCurvaturePanel(const Analysis& a, const ObjectDisplay& d, int order) {
                           std::to_string(a.model.cone_curvature.cols()) + ")");
     return panel;
   }
-  PanelView view;
   render::Mesh mesh = d.mesh;
   mesh.vertex_colors = vertexColors(d, *cc);
-  view.scene.meshes.push_back(std::move(mesh));
-  view.camera = objectCamera(d);
-  view.fit_points = d.fit_points;
-  panel.views.push_back(std::move(view));
+  panel.views.push_back(objectView(d, std::move(mesh)));
   panel.color_bar = cc->color_bar;
   if (!cc->summary.empty()) panel.notes.push_back(cc->summary);
   if (d.uncovered_faces > 0) panel.legend.emplace_back(render::noneColor(), "not reached by TR");
@@ -61,37 +80,10 @@ Panel safetyWavefrontsPanel(const Analysis& a, const ObjectDisplay& d) {
     return panel;
   }
   const Grasp& g = top.front();
-  const auto& complete_order = a.grasps.safety.complete_order;
-  const int jmax_all =
-      std::max(complete_order[static_cast<size_t>(g.p)], complete_order[static_cast<size_t>(g.q)]);
-  const render::ColorBarOptions order_scale = safetyOrderScale(jmax_all);
-  for (int node : {g.p, g.q}) {
-    const int label = a.grasps.snr.node_kernel[static_cast<size_t>(node)];
-    PanelView view;
-    render::Colors colors(d.mesh.triangles.rows(), 3);
-    const std::vector<int> labels = carryLabelsToFaces(d, a.grasps.snr.node_kernel);
-    for (size_t f = 0; f < labels.size(); ++f) {
-      const Rgb c = labels[f] == -2      ? uncoveredColor()
-                    : labels[f] == label ? lighten(kernelColor(label), 0.4f)
-                                         : Rgb(0.8f, 0.8f, 0.8f);
-      colors.row(static_cast<Eigen::Index>(f)) = c.transpose();
-    }
-    view.scene.meshes.push_back(coloredObject(d, colors));
-    const double reach = addSafetyRings(view.scene, a, node, 2.0, true, order_scale);
-    const double contact_radius = 0.3 * nodeSpacing(a);
-    view.scene.spheres.push_back({nodePosition(a, node), contact_radius, contactColor()});
-    const Vec3 normal = nodeNormal(a, node).normalized();
-    view.camera =
-        render::Camera(nodePosition(a, node), std::max(1.15 * reach, 3.0 * nodeSpacing(a)));
-    view.camera.lookAlong(-normal, imageUpFor(normal, d.axes));
-    const int jmax = a.grasps.safety.complete_order[static_cast<size_t>(node)];
-    const double rho = a.grasps.safety.rho[static_cast<size_t>(node)];
-    view.caption = std::string(node == g.p ? "P" : "Q") + " (node " + std::to_string(node) + ", " +
-                   kernelName(label) + "): j_max = " + std::to_string(jmax) +
-                   ", \u03c1 = " + fixedText(rho, 3);
-    panel.views.push_back(std::move(view));
-  }
-  panel.color_bar = safetyOrderBar(jmax_all);
+  const int max_order = largerCompleteOrder(a, g);
+  const render::ColorBarOptions order_scale = safetyOrderScale(max_order);
+  for (int node : {g.p, g.q}) panel.views.push_back(contactSafetyView(a, d, g, node, order_scale));
+  panel.color_bar = safetyOrderBar(max_order);
   panel.legend = {{lastCompleteColor(), "WF_jmax: last complete"},
                   {incompleteColor(), "first incomplete"},
                   {breakColor(), "its nodes of another label"},

@@ -43,6 +43,30 @@ Vec3 imageUpFor(const Vec3& direction, const ViewAxes& axes) {
   return std::abs(dir.dot(axes.up.normalized())) < 0.95 ? axes.up : axes.front;
 }
 
+// Perspective: a point nearer the eye needs more room, so each point asks for the distance at
+// which it meets the edge of the (padded) field of view.
+double fittingDistance(const Vec3& center, const Vec3& direction, const Vec3& up,
+                       const render::Points& points, int width, int height, double padding) {
+  const Vec3 right = direction.cross(up);
+  const double tan_y =
+      std::tan(0.5 * render::Camera::kFovYDegrees * kPi / 180.0) * (1 - 2 * padding);
+  const double tan_x = tan_y * width / height;
+  double distance = 0;
+  for (Eigen::Index i = 0; i < points.rows(); ++i) {
+    const Vec3 r = points.row(i).transpose() - center;
+    const double z = r.dot(direction);
+    distance =
+        std::max({distance, std::abs(r.dot(right)) / tan_x - z, std::abs(r.dot(up)) / tan_y - z});
+  }
+  return distance;
+}
+
+double radiusForDistance(double distance, int width, int height, double margin) {
+  const double half_y = 0.5 * render::Camera::kFovYDegrees * kPi / 180.0;
+  const double half_x = std::atan(std::tan(half_y) * width / height);
+  return distance * std::sin(std::min(half_x, half_y)) / margin;
+}
+
 render::Camera fitCamera(const render::Camera& camera, const render::Points& points, int width,
                          int height, double padding) {
   if (points.rows() == 0 || width < 1 || height < 1) return camera;
@@ -51,7 +75,7 @@ render::Camera fitCamera(const render::Camera& camera, const render::Points& poi
   const Vec3 right = dir.cross(up);
   const Vec3 c0 = camera.center();
   // Centre the points' extent across the view, then back off until the farthest-out point
-  // fits its half field of view (perspective: a nearer point needs more room).
+  // fits its half field of view.
   double x_lo = 1e300, x_hi = -1e300, y_lo = 1e300, y_hi = -1e300, z_lo = 1e300;
   for (Eigen::Index i = 0; i < points.rows(); ++i) {
     const Vec3 r = points.row(i).transpose() - c0;
@@ -62,23 +86,11 @@ render::Camera fitCamera(const render::Camera& camera, const render::Points& poi
     z_lo = std::min(z_lo, r.dot(dir));
   }
   const Vec3 center = c0 + 0.5 * (x_lo + x_hi) * right + 0.5 * (y_lo + y_hi) * up;
-  const double tan_y =
-      std::tan(0.5 * render::Camera::kFovYDegrees * kPi / 180.0) * (1 - 2 * padding);
-  const double tan_x = tan_y * width / height;
-  double distance = 0;
-  for (Eigen::Index i = 0; i < points.rows(); ++i) {
-    const Vec3 r = points.row(i).transpose() - center;
-    const double z = r.dot(dir);
-    distance =
-        std::max({distance, std::abs(r.dot(right)) / tan_x - z, std::abs(r.dot(up)) / tan_y - z});
-  }
+  double distance = fittingDistance(center, dir, up, points, width, height, padding);
   // Keep the eye in front of every point, with room for the near plane.
   distance = std::max(distance, 1.2 * (-z_lo + 1e-6));
   if (!(distance > 0)) return camera;
-  // Camera::distance = radius * margin / sin(min half angle): solve for the radius.
-  const double half_y = 0.5 * render::Camera::kFovYDegrees * kPi / 180.0;
-  const double half_x = std::atan(std::tan(half_y) * width / height);
-  render::Camera fitted(center, distance * std::sin(std::min(half_x, half_y)) / camera.margin());
+  render::Camera fitted(center, radiusForDistance(distance, width, height, camera.margin()));
   fitted.setMargin(camera.margin());
   fitted.lookAlong(dir, up);
   return fitted;

@@ -26,6 +26,18 @@ render::Camera sphereCamera(const ObjectDisplay& display, bool opposite, double 
 /// two are nearly parallel, then its front.
 Eigen::Vector3d imageUpFor(const Eigen::Vector3d& direction, const ViewAxes& axes);
 
+/// The least distance from `center` at which an eye looking along `direction` (unit, with
+/// image `up`) sees every point of `points` inside a width x height image with `padding`
+/// (fraction of each side) to spare. Keeping the eye in front of the points (the near plane) is
+/// the caller's part.
+double fittingDistance(const Eigen::Vector3d& center, const Eigen::Vector3d& direction,
+                       const Eigen::Vector3d& up, const render::Points& points, int width,
+                       int height, double padding);
+
+/// The radius render::Camera needs (Camera::distance = radius * margin / sin of the narrower
+/// half field of view) to put its eye `distance` from its centre in a width x height image.
+double radiusForDistance(double distance, int width, int height, double margin);
+
 /// `camera` looking the same way, moved across its view and along it so that every point of
 /// `points_world` falls inside a width x height image with `padding` (fraction of each side)
 /// to spare. Returns `camera` unchanged for no points.

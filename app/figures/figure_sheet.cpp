@@ -10,6 +10,7 @@
 #include <set>
 
 #include "app/figures/figure_cameras.h"
+#include "app/figures/figure_text.h"
 #include "app/figures/object_display.h"
 #include "app/figures/sheet_panels.h"
 #include "app/files/output_files.h"
@@ -320,7 +321,7 @@ cv::Mat composePanelSheet(const Analysis& a, const std::vector<cv::Mat>& panels,
   constexpr int kColumns = 4;
   render::SheetOptions layout;
   layout.columns = kColumns;
-  layout.title = "dkgrasp \u00b7 " + std::filesystem::path(a.mesh_path).filename().string();
+  layout.title = "dkgrasp \u00b7 " + fileName(a.mesh_path);
   layout.header_lines = sheetHeader(a, options.timings);
   int widest = 0;
   for (const cv::Mat& p : panels) widest = std::max(widest, p.cols);

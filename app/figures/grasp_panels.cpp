@@ -8,6 +8,7 @@
 #include "app/figures/figure_style.h"
 #include "app/figures/figure_text.h"
 #include "app/figures/grasp_pose.h"
+#include "app/figures/kernel_regions.h"
 #include "app/figures/sheet_panels.h"
 #include "render/scene/colormaps.h"
 
@@ -26,15 +27,9 @@ Panel graspPanel(const Analysis& a, const ObjectDisplay& d, int rank) {
   // Only the contacts' two regions in their (pale) colours: σ at a glance.
   const auto& kernel = a.grasps.snr.node_kernel;
   const int kp = kernel[static_cast<size_t>(g.p)], kq = kernel[static_cast<size_t>(g.q)];
-  const std::vector<int> labels = carryLabelsToFaces(d, kernel);
-  render::Colors colors(static_cast<Eigen::Index>(labels.size()), 3);
-  for (size_t f = 0; f < labels.size(); ++f) {
-    const int k = labels[f];
-    const Rgb c = k == -2                            ? uncoveredColor()
-                  : (k >= 0 && (k == kp || k == kq)) ? lighten(kernelColor(k), 0.35f)
-                                                     : objectColor();
-    colors.row(static_cast<Eigen::Index>(f)) = c.transpose();
-  }
+  const render::Colors colors = kernelFaceColors(a, d, [&](int k) {
+    return k >= 0 && (k == kp || k == kq) ? lighten(kernelColor(k), 0.35f) : objectColor();
+  });
   render::Mesh object = coloredObject(d, colors);
   object.opacity = 0.6f;
   view.scene.meshes.push_back(std::move(object));
@@ -108,11 +103,10 @@ Panel kernelPairsPanel(const Analysis& a, const ObjectDisplay& d) {
   std::stable_sort(pairs.begin(), pairs.end(),
                    [&](auto* x, auto* y) { return strength(x) > strength(y); });
   const size_t shown = std::min<size_t>(6, pairs.size());
-  PanelView view;
   render::Mesh object = d.mesh;
   object.color = objectColor();
   object.opacity = 0.5f;
-  view.scene.meshes.push_back(std::move(object));
+  PanelView view = objectView(d, std::move(object));
   const double r = 0.03 * d.frame.radius;
   for (size_t i = 0; i < shown; ++i) {
     const Grasp& g = pairs[i]->grasps.front();
@@ -130,8 +124,6 @@ Panel kernelPairsPanel(const Analysis& a, const ObjectDisplay& d) {
     panel.legend.push_back({c, kernelName(pairs[i]->a) + " + " + kernelName(pairs[i]->b) + ": F " +
                                    fixedText(g.quality.quality, 3)});
   }
-  view.camera = objectCamera(d);
-  view.fit_points = d.fit_points;
   panel.views.push_back(std::move(view));
   if (shown == 0) panel.notes.emplace_back(kNoGraspNote);
   panel.notes.push_back("strategy 2 (\u00a74.1): the best pair of each of the " +

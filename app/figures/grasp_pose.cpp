@@ -155,10 +155,7 @@ GraspLayer addGraspLayer(render::Scene& scene, const Analysis& a, const ObjectDi
   const double contact_radius = 0.035 * d.frame.radius;
   addGraspGlyphs(scene, pose, contact_radius, contactColor(), true);
   if (safety_rings) {
-    const auto& order = a.grasps.safety.complete_order;
-    const int max_order =
-        std::max(order[static_cast<size_t>(g.p)], order[static_cast<size_t>(g.q)]);
-    const render::ColorBarOptions order_scale = safetyOrderScale(max_order);
+    const render::ColorBarOptions order_scale = safetyOrderScale(largerCompleteOrder(a, g));
     addSafetyRings(scene, a, g.p, 1.5, false, order_scale);
     addSafetyRings(scene, a, g.q, 1.5, false, order_scale);
   }

@@ -18,6 +18,30 @@ namespace {
 using render::Rgb;
 using Vec3 = Eigen::Vector3d;
 
+// TI's cells (the triangles of G, one per TI node) in `cell_colors`, flat, with a thin
+// wireframe in `wire_color` where the cells are large enough to show it.
+render::Mesh sphereCells(const TessellatedSphere& ti, const render::Colors& cell_colors,
+                         const Rgb& wire_color) {
+  render::Mesh cells;
+  cells.vertices = ti.primal.vertices;
+  cells.triangles = ti.primal.triangles;
+  cells.face_colors = cell_colors;
+  cells.shading = render::Shading::kFlat;
+  cells.wireframe_width = ti.nodeCount() <= 5120 ? 0.6f : 0.0f;
+  cells.wireframe_color = wire_color;
+  return cells;
+}
+
+// A view of a TI scene from the object view's direction or (`opposite`) from the far side.
+PanelView sphereView(const render::Scene& scene, const ObjectDisplay& d, bool opposite,
+                     double radius) {
+  PanelView view;
+  view.scene = scene;
+  view.camera = sphereCamera(d, opposite, radius);
+  view.caption = opposite ? "far side" : "as the object view";
+  return view;
+}
+
 }  // namespace
 
 Panel votesPanel(const Analysis& a, const ObjectDisplay& d) {
@@ -34,19 +58,13 @@ Panel votesPanel(const Analysis& a, const ObjectDisplay& d) {
   bar.label = "votes g";
   // Each TI node is a triangle of G: its cell, coloured by g; a spike out of it as long as g.
   render::Scene scene;
-  render::Mesh primal;
-  primal.vertices = ti.primal.vertices;
-  primal.triangles = ti.primal.triangles;
-  primal.face_colors.resize(n, 3);
-  primal.shading = render::Shading::kFlat;
-  primal.wireframe_width = n <= 5120 ? 0.6f : 0.0f;
-  primal.wireframe_color = Rgb(0.72f, 0.72f, 0.72f);
+  render::Colors cell_colors(n, 3);
   int voted = 0, arg_max = 0;
   for (int j = 0; j < n; ++j) {
     const int votes = g[static_cast<size_t>(j)];
     if (votes > g[static_cast<size_t>(arg_max)]) arg_max = j;
     const Rgb color = votes > 0 ? mapThroughBar(static_cast<double>(votes), bar) : unvotedColor();
-    primal.face_colors.row(j) = color.transpose();
+    cell_colors.row(j) = color.transpose();
     if (votes <= 0) continue;
     ++voted;
     const double t = static_cast<double>(votes) / g_max;
@@ -57,15 +75,8 @@ Panel votesPanel(const Analysis& a, const ObjectDisplay& d) {
     spike.color = color;
     scene.segments.push_back(spike);
   }
-  scene.meshes.push_back(std::move(primal));
-  const double radius = 1.3;
-  for (bool opposite : {false, true}) {
-    PanelView view;
-    view.scene = scene;
-    view.camera = sphereCamera(d, opposite, radius);
-    view.caption = opposite ? "far side" : "as the object view";
-    panel.views.push_back(std::move(view));
-  }
+  scene.meshes.push_back(sphereCells(ti, cell_colors, Rgb(0.72f, 0.72f, 0.72f)));
+  for (bool opposite : {false, true}) panel.views.push_back(sphereView(scene, d, opposite, 1.3));
   panel.color_bar = bar;
   panel.notes.push_back(
       "each TR node votes for the TI direction nearest its normal (\u00a72.2); "
@@ -84,22 +95,16 @@ Panel kernelSpherePanel(const Analysis& a, const ObjectDisplay& d) {
   const TessellatedSphere& ti = a.model.sphere;
   const SimplifiedNormalRepresentation& snr = a.grasps.snr;
   const int n = ti.nodeCount();
-  render::Scene scene;
-  render::Mesh primal;
-  primal.vertices = ti.primal.vertices;
-  primal.triangles = ti.primal.triangles;
-  primal.face_colors.resize(n, 3);
+  render::Colors cell_colors(n, 3);
   for (int j = 0; j < n; ++j) {
     const int k = snr.ti_node_kernel[static_cast<size_t>(j)];
     const Rgb c = k >= 0                                  ? kernelColor(k)
                   : snr.votes[static_cast<size_t>(j)] > 0 ? votedColor()
                                                           : unvotedColor();
-    primal.face_colors.row(j) = c.transpose();
+    cell_colors.row(j) = c.transpose();
   }
-  primal.shading = render::Shading::kFlat;
-  primal.wireframe_width = n <= 5120 ? 0.6f : 0.0f;
-  primal.wireframe_color = Rgb(0.6f, 0.6f, 0.6f);
-  scene.meshes.push_back(std::move(primal));
+  render::Scene scene;
+  scene.meshes.push_back(sphereCells(ti, cell_colors, Rgb(0.6f, 0.6f, 0.6f)));
   for (const DirectionKernel& k : snr.kernels) {
     render::Arrow arrow;
     arrow.origin = k.normal;
@@ -110,9 +115,7 @@ Panel kernelSpherePanel(const Analysis& a, const ObjectDisplay& d) {
     scene.arrows.push_back(arrow);
   }
   for (bool opposite : {false, true}) {
-    PanelView view;
-    view.scene = scene;
-    view.camera = sphereCamera(d, opposite, 1.32);
+    PanelView view = sphereView(scene, d, opposite, 1.32);
     const Vec3 to_eye = -view.camera.direction();
     int labelled = 0;
     for (const DirectionKernel& k : snr.kernels) {
@@ -123,7 +126,6 @@ Panel kernelSpherePanel(const Analysis& a, const ObjectDisplay& d) {
                              Rgb(0.1f, 0.1f, 0.1f)});
       ++labelled;
     }
-    view.caption = opposite ? "far side" : "as the object view";
     panel.views.push_back(std::move(view));
   }
   panel.legend = kernelLegend(a);
@@ -140,14 +142,10 @@ Panel kernelRegionsPanel(const Analysis& a, const ObjectDisplay& d) {
   panel.name = "05-kernel-regions";
   panel.title = "Kernel regions on the object (Figs. 5d, 6b)";
   const render::Colors colors = kernelRegionColors(a, d);
+  const std::vector<SurfaceLabel> labels = kernelRegionLabels(a);
   for (bool opposite : {false, true}) {
-    PanelView view;
-    view.scene.meshes.push_back(coloredObject(d, colors));
-    view.camera = opposite ? oppositeCamera(d) : objectCamera(d);
-    view.fit_points = d.fit_points;
-    const Vec3 to_eye = -view.camera.direction();
-    for (const SurfaceLabel& label : kernelRegionLabels(a))
-      if (label.normal.dot(to_eye) >= 0.3) view.labels.push_back(label.label);
+    PanelView view = objectView(d, coloredObject(d, colors), opposite);
+    view.labels = labelsFacing(labels, view.camera);
     view.caption = opposite ? "far side" : "front";
     panel.views.push_back(std::move(view));
   }

@@ -34,15 +34,20 @@ int regionLabelNode(const Analysis& a, int k) {
 
 }  // namespace
 
-render::Colors kernelRegionColors(const Analysis& a, const ObjectDisplay& d) {
+render::Colors kernelFaceColors(const Analysis& a, const ObjectDisplay& d,
+                                const std::function<Rgb(int kernel)>& color_of) {
   const std::vector<int> labels = carryLabelsToFaces(d, a.grasps.snr.node_kernel);
   render::Colors colors(static_cast<Eigen::Index>(labels.size()), 3);
   for (size_t f = 0; f < labels.size(); ++f) {
     const int k = labels[f];
-    const Rgb c = k == -2 ? uncoveredColor() : lighten(kernelColor(k), 0.0f);
+    const Rgb c = k == -2 ? uncoveredColor() : color_of(k);
     colors.row(static_cast<Eigen::Index>(f)) = c.transpose();
   }
   return colors;
+}
+
+render::Colors kernelRegionColors(const Analysis& a, const ObjectDisplay& d) {
+  return kernelFaceColors(a, d, kernelColor);
 }
 
 std::vector<SurfaceLabel> kernelRegionLabels(const Analysis& a) {

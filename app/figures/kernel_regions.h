@@ -2,6 +2,7 @@
 // named near their regions' middles, and the legend of their colours.
 #pragma once
 
+#include <functional>
 #include <vector>
 
 #include "app/figures/object_display.h"
@@ -13,6 +14,11 @@ namespace dk {
 
 /// How many kernels the legends and labels name; the rest are counted.
 inline constexpr int kNamedKernels = 12;
+
+/// Per display triangle: `color_of(k)` of the kernel k of its nearest TR node (-1: in none),
+/// uncoveredColor() where TR does not reach.
+render::Colors kernelFaceColors(const Analysis& analysis, const ObjectDisplay& display,
+                                const std::function<render::Rgb(int kernel)>& color_of);
 
 /// Per display triangle: its kernel's colour, grey in no kernel, pale where TR does not reach
 /// (as 05-kernel-regions colours the object).

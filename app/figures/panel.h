@@ -67,10 +67,19 @@ struct Panel {
   std::optional<render::Table> table;                ///< a table instead of views
 };
 
-/// The object with nothing on it in the iso view, for panels whose subject is missing.
+/// `object` (the display mesh, coloured) seen as objectCamera (or, if `opposite`,
+/// oppositeCamera) sees it, fitted to the object's points.
+PanelView objectView(const ObjectDisplay& display, render::Mesh object, bool opposite = false);
+
+/// objectView of the object with nothing on it, for panels whose subject is missing.
 PanelView plainObjectView(const ObjectDisplay& display);
 
 /// The display mesh with one colour per display triangle.
 render::Mesh coloredObject(const ObjectDisplay& display, const render::Colors& face_colors);
+
+/// The labels of `labels` whose surface faces the eye of `camera`: normal · (unit direction to
+/// the eye) >= 0.3.
+std::vector<SceneLabel> labelsFacing(const std::vector<SurfaceLabel>& labels,
+                                     const render::Camera& camera);
 
 }  // namespace dk

@@ -56,6 +56,12 @@ std::vector<int> ringOrder(const Analysis& a, int center, const std::vector<int>
 
 }  // namespace
 
+int largerCompleteOrder(const Analysis& a, const Grasp& g) {
+  const auto& complete_order = a.grasps.safety.complete_order;
+  return std::max(complete_order[static_cast<size_t>(g.p)],
+                  complete_order[static_cast<size_t>(g.q)]);
+}
+
 render::ColorBarOptions safetyOrderScale(int max_order) {
   render::ColorBarOptions scale;
   scale.colormap = render::Colormap::kViridis;
@@ -108,20 +114,22 @@ double addSafetyRings(render::Scene& scene, const Analysis& a, int node, double 
   return reach;
 }
 
+double addContactSafety(render::Scene& scene, const Analysis& a, int node, double line_px,
+                        const render::ColorBarOptions& order_scale) {
+  const double reach = addSafetyRings(scene, a, node, line_px, true, order_scale);
+  scene.spheres.push_back({nodePosition(a, node), 0.3 * nodeSpacing(a), contactColor()});
+  return reach;
+}
+
 std::optional<render::ColorBarOptions> addSafetyLayer(render::Scene& scene, const Analysis& a,
                                                       double line_px) {
   const auto& top = a.grasps.search.top;
   if (top.empty()) return std::nullopt;
   const Grasp& g = top.front();
-  const auto& complete_order = a.grasps.safety.complete_order;
-  const int jmax_all =
-      std::max(complete_order[static_cast<size_t>(g.p)], complete_order[static_cast<size_t>(g.q)]);
-  const render::ColorBarOptions order_scale = safetyOrderScale(jmax_all);
-  for (int node : {g.p, g.q}) {
-    addSafetyRings(scene, a, node, line_px, true, order_scale);
-    scene.spheres.push_back({nodePosition(a, node), 0.3 * nodeSpacing(a), contactColor()});
-  }
-  return safetyOrderBar(jmax_all);
+  const int max_order = largerCompleteOrder(a, g);
+  const render::ColorBarOptions order_scale = safetyOrderScale(max_order);
+  for (int node : {g.p, g.q}) addContactSafety(scene, a, node, line_px, order_scale);
+  return safetyOrderBar(max_order);
 }
 
 }  // namespace dk

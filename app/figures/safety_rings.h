@@ -11,8 +11,11 @@
 
 namespace dk {
 
-/// The rings' colours by order: viridis over WF_1 ... WF_max_order, labelled "order j". Two
-/// contacts' rings share one scale (the larger j_max of the two) and so one colour bar.
+/// The larger j_max of grasp `grasp`'s two contacts: where their rings' colour scale ends, so
+/// that both contacts share one.
+int largerCompleteOrder(const Analysis& analysis, const Grasp& grasp);
+
+/// The rings' colours by order: viridis over WF_1 ... WF_max_order, labelled "order j".
 render::ColorBarOptions safetyOrderScale(int max_order);
 
 /// safetyOrderScale as a colour bar, nullopt below 2 (WF_jmax itself is black, not on the bar).
@@ -25,10 +28,14 @@ std::optional<render::ColorBarOptions> safetyOrderBar(int max_order);
 double addSafetyRings(render::Scene& scene, const Analysis& analysis, int node, double line_px,
                       bool show_breaks, const render::ColorBarOptions& order_scale);
 
+/// addSafetyRings with the breaks shown, and the contact at `node` as a sphere, as
+/// 09-safety-wavefronts draws each contact. Returns the radius the rings reach.
+double addContactSafety(render::Scene& scene, const Analysis& analysis, int node, double line_px,
+                        const render::ColorBarOptions& order_scale);
+
 /// Adds the best grasp's safety wave-fronts to `scene` as 09-safety-wavefronts draws them
-/// around each contact (WF_1 ... WF_jmax, the first incomplete front and its nodes of another
-/// label, the contact as a sphere), lines `line_px` wide. Returns the colour bar of the orders
-/// (nullopt when j_max < 2); adds nothing without a grasp.
+/// around each contact (addContactSafety on both), lines `line_px` wide. Returns the colour bar
+/// of the orders (nullopt when j_max < 2); adds nothing without a grasp.
 std::optional<render::ColorBarOptions> addSafetyLayer(render::Scene& scene,
                                                       const Analysis& analysis, double line_px);
 

@@ -9,6 +9,7 @@
 #include <opencv2/imgproc.hpp>
 #include <optional>
 
+#include "app/figures/figure_cameras.h"
 #include "app/figures/turntable_layers.h"
 #include "app/files/output_files.h"
 #include "app/jobs/encoder_thread.h"
@@ -41,24 +42,18 @@ Vec3 eyeDirection(const ViewAxes& axes, double elevation_degrees, int frame, int
 }
 
 // Eye distance from `center` at which every point fits a width x height image seen along
-// `direction` (eye towards centre) with `padding` of each side to spare; the centre stays in
-// the middle of the image (unlike fitCamera, which re-centres), so the object does not wander
-// as it turns.
-double fittingDistance(const Vec3& center, const Vec3& direction, const Vec3& up,
-                       const render::Points& points, int width, int height, double padding) {
-  const Vec3 right = direction.cross(up);
-  const double tan_y =
-      std::tan(0.5 * render::Camera::kFovYDegrees * kPi / 180.0) * (1 - 2 * padding);
-  const double tan_x = tan_y * width / height;
-  double distance = 0, nearest = 0;
+// `direction` (eye towards centre) with `padding` of each side to spare, the eye outside every
+// point; the centre stays in the middle of the image (unlike fitCamera, which re-centres), so
+// the object does not wander as it turns.
+double orbitDistance(const Vec3& center, const Vec3& direction, const Vec3& up,
+                     const render::Points& points, int width, int height, double padding) {
+  const double distance = fittingDistance(center, direction, up, points, width, height, padding);
+  double nearest = 0;
   for (Eigen::Index i = 0; i < points.rows(); ++i) {
     const Vec3 r = points.row(i).transpose() - center;
-    const double z = r.dot(direction);
-    distance =
-        std::max({distance, std::abs(r.dot(right)) / tan_x - z, std::abs(r.dot(up)) / tan_y - z});
-    nearest = std::max(nearest, -z);
+    nearest = std::max(nearest, -r.dot(direction));
   }
-  return std::max(distance, 1.2 * nearest + 1e-6);  // the eye outside every point
+  return std::max(distance, 1.2 * nearest + 1e-6);
 }
 
 // One camera per frame, all at the same distance: the largest any frame needs.
@@ -73,15 +68,12 @@ std::vector<render::Camera> orbitCameras(const ObjectDisplay& display,
     const Vec3 direction = -eyeDirection(axes, o.elevation_degrees, i, o.frames);
     render::Camera probe(center, display.frame.radius);
     probe.lookAlong(direction, axes.up);
-    distance = std::max(distance, fittingDistance(center, probe.direction(), probe.up(), fit_points,
-                                                  width, height, 0.04));
+    distance = std::max(distance, orbitDistance(center, probe.direction(), probe.up(), fit_points,
+                                                width, height, 0.04));
     directions.push_back(direction);
   }
-  // Camera::distance = radius * margin / sin(the narrower half field of view).
-  const double half_y = 0.5 * render::Camera::kFovYDegrees * kPi / 180.0;
-  const double half_x = std::atan(std::tan(half_y) * width / height);
-  render::Camera base(center, display.frame.radius);
-  const double radius = distance * std::sin(std::min(half_x, half_y)) / base.margin();
+  const render::Camera base(center, display.frame.radius);
+  const double radius = radiusForDistance(distance, width, height, base.margin());
   std::vector<render::Camera> cameras;
   for (const Vec3& direction : directions) {
     render::Camera camera(center, radius > 0 ? radius : display.frame.radius);
@@ -243,10 +235,7 @@ TurntableTimings writeTurntable(const Analysis& analysis, const TurntableOptions
     for (int i = 0; i < o.frames; ++i) {
       stage = Stopwatch();
       view.camera = cameras[static_cast<size_t>(i)];
-      view.labels.clear();
-      const Vec3 to_eye = -view.camera.direction();
-      for (const SurfaceLabel& label : scene.labels)
-        if (label.normal.dot(to_eye) >= 0.3) view.labels.push_back(label.label);
+      view.labels = labelsFacing(scene.labels, view.camera);
       cv::Mat frame(o.size, o.size, CV_8UC3);
       renderer.renderView(view, o.size, view_height).copyTo(frame.rowRange(0, view_height));
       caption.copyTo(frame.rowRange(view_height, o.size));

@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <cstdio>
-#include <filesystem>
 #include <optional>
 
 #include "app/figures/figure_style.h"
@@ -181,7 +180,7 @@ TurntableScene buildTurntableScene(const Analysis& a, const ObjectDisplay& d,
     out.fit_points.middleRows(row, p.rows()) = p;
     row += p.rows();
   }
-  out.title = std::filesystem::path(a.mesh_path).filename().string();
+  out.title = fileName(a.mesh_path);
   for (size_t i = 0; i < names.size(); ++i) out.title += (i == 0 ? "  \u00b7  " : " + ") + names[i];
   return out;
 }
