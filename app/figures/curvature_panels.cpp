@@ -1,0 +1,99 @@
+// The surface's shape around contacts: 06/07/08-cone-curvature-J and 09-safety-wavefronts.
+#include <algorithm>
+#include <cstdio>
+#include <string>
+
+#include "app/figures/figure_cameras.h"
+#include "app/figures/figure_style.h"
+#include "app/figures/figure_text.h"
+#include "app/figures/kernel_regions.h"
+#include "app/figures/node_scalars.h"
+#include "app/figures/safety_rings.h"
+#include "app/figures/sheet_panels.h"
+#include "render/scene/colormaps.h"
+
+namespace dk {
+
+namespace {
+
+using render::Rgb;
+using Vec3 = Eigen::Vector3d;
+
+// A view facing the contact at `node`: the object with the contact's kernel region tinted, the
+// other regions grey, its safety rings and the contact.
+PanelView contactSafetyView(const Analysis& a, const ObjectDisplay& d, const Grasp& g, int node,
+                            const render::ColorBarOptions& order_scale) {
+  const int label = a.grasps.snr.node_kernel[static_cast<size_t>(node)];
+  PanelView view;
+  const render::Colors colors = kernelFaceColors(a, d, [&](int k) {
+    return k == label ? lighten(kernelColor(label), 0.4f) : Rgb(0.8f, 0.8f, 0.8f);
+  });
+  view.scene.meshes.push_back(coloredObject(d, colors));
+  const double reach = addContactSafety(view.scene, a, node, 2.0, order_scale);
+  const Vec3 normal = nodeNormal(a, node).normalized();
+  view.camera = render::Camera(nodePosition(a, node), std::max(1.15 * reach, 3.0 * nodeSpacing(a)));
+  view.camera.lookAlong(-normal, imageUpFor(normal, d.axes));
+  const int jmax = a.grasps.safety.complete_order[static_cast<size_t>(node)];
+  const double rho = a.grasps.safety.rho[static_cast<size_t>(node)];
+  view.caption = std::string(node == g.p ? "P" : "Q") + " (node " + std::to_string(node) + ", " +
+                 kernelName(label) + "): j_max = " + std::to_string(jmax) +
+                 ", \u03c1 = " + fixedText(rho, 3);
+  return view;
+}
+
+}  // namespace
+
+Panel coneCurvaturePanel(const Analysis& a, const ObjectDisplay& d, int order) {
+  Panel panel;
+  char name[32];
+  std::snprintf(name, sizeof name, "%02d-cone-curvature-%d",
+                order == 2   ? 6
+                : order == 5 ? 7
+                             : 8,
+                order);
+  panel.name = name;
+  panel.title = "Cone curvature CC" + subscript(order) + " (Fig. 8)";
+  const std::optional<NodeScalar> cc = coneCurvatureScalar(a, order);
+  if (!cc) {
+    panel.views.push_back(plainObjectView(d));
+    panel.notes.push_back("CC" + subscript(order) + " was not computed (max order " +
+                          std::to_string(a.model.cone_curvature.cols()) + ")");
+    return panel;
+  }
+  render::Mesh mesh = d.mesh;
+  mesh.vertex_colors = vertexColors(d, *cc);
+  panel.views.push_back(objectView(d, std::move(mesh)));
+  panel.color_bar = cc->color_bar;
+  if (!cc->summary.empty()) panel.notes.push_back(cc->summary);
+  if (d.uncovered_faces > 0) panel.legend.emplace_back(render::noneColor(), "not reached by TR");
+  return panel;
+}
+
+Panel safetyWavefrontsPanel(const Analysis& a, const ObjectDisplay& d) {
+  Panel panel;
+  panel.name = "09-safety-wavefronts";
+  panel.title = "Safety distance: complete wave-fronts (Fig. 9)";
+  const auto& top = a.grasps.search.top;
+  if (top.empty()) {
+    panel.views.push_back(plainObjectView(d));
+    panel.notes.emplace_back(kNoGraspNote);
+    return panel;
+  }
+  const Grasp& g = top.front();
+  const int max_order = largerCompleteOrder(a, g);
+  const render::ColorBarOptions order_scale = safetyOrderScale(max_order);
+  for (int node : {g.p, g.q}) panel.views.push_back(contactSafetyView(a, d, g, node, order_scale));
+  panel.color_bar = safetyOrderBar(max_order);
+  panel.legend = {{lastCompleteColor(), "WF_jmax: last complete"},
+                  {incompleteColor(), "first incomplete"},
+                  {breakColor(), "its nodes of another label"},
+                  {contactColor(), "contact"}};
+  panel.notes.push_back(
+      "best grasp: WF_j complete when all its nodes carry the contact's "
+      "kernel; \u03c1 = distance to WF_jmax (unit), \u03c1(P,Q) = " +
+      fixedText(g.quality.features.rho, 3) + " = " +
+      significantText(a.normalization.lengthToInput(g.quality.features.rho)) + " input units");
+  return panel;
+}
+
+}  // namespace dk
