@@ -33,7 +33,7 @@ const Bunny& bunny() {
     out->analysis_ms =
         std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
     start = std::chrono::steady_clock::now();
-    out->display = dk::prepareObjectDisplay(out->analysis, dk::viewAxesFor("y"));
+    out->display = dk::prepareObjectDisplay(out->analysis, dk::viewAxesFor("y", "figures.up_axis"));
     out->display_ms =
         std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
     return out;
@@ -48,7 +48,7 @@ dk::FigureRenderer& figureRenderer() {
 
 dk::FigureOptions bunnyOptions(int candidates) {
   dk::FigureOptions options;
-  options.axes = dk::viewAxesFor("y");
+  options.axes = dk::viewAxesFor("y", "figures.up_axis");
   options.candidates = candidates;
   return options;
 }
@@ -66,7 +66,8 @@ BENCHMARK(BM_AnalysisBunny)->UseManualTime()->Iterations(1)->Unit(benchmark::kMi
 void BM_PrepareDisplayBunny(benchmark::State& state) {
   const Bunny& b = bunny();
   for (auto _ : state) {
-    dk::ObjectDisplay d = dk::prepareObjectDisplay(b.analysis, dk::viewAxesFor("y"));
+    dk::ObjectDisplay d =
+        dk::prepareObjectDisplay(b.analysis, dk::viewAxesFor("y", "figures.up_axis"));
     benchmark::DoNotOptimize(d.face_node.data());
   }
   state.counters["display_triangles"] = static_cast<double>(b.display.mesh.triangles.rows());

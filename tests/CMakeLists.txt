@@ -73,3 +73,10 @@ file(WRITE ${CMAKE_CURRENT_BINARY_DIR}/test_properties_include.cmake
      "include(\"${CMAKE_CURRENT_SOURCE_DIR}/test_properties.cmake\")\n")
 set_property(DIRECTORY APPEND PROPERTY TEST_INCLUDE_FILES
              ${CMAKE_CURRENT_BINARY_DIR}/test_properties_include.cmake)
+
+# The house limits on file and function length (docs/design.md), checked on every run so that
+# a file does not grow back into seven concerns unnoticed.
+find_package(Python3 REQUIRED COMPONENTS Interpreter)
+add_test(NAME CodeSize.FilesAndFunctionsStayShort
+         COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/tools/code_size.py
+         WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})

@@ -4,6 +4,7 @@
 #include <new>
 
 #include "app/commands/exit_codes.h"
+#include "app/commands/usage_error.h"
 #include "app/files/output_files.h"
 
 namespace dk {

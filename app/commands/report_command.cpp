@@ -4,6 +4,7 @@
 
 #include "app/commands/exit_codes.h"
 #include "app/commands/sheet_command.h"
+#include "app/commands/usage_error.h"
 #include "core/util/errors.h"
 
 namespace dk {
@@ -49,7 +50,7 @@ void prepareReport(const CLI::App& command, ReportRunOptions& o, const std::stri
   analysis.mesh_path = first_mesh.empty() ? std::string("-") : first_mesh;
   validate(analysis);
   FigureOptions figures = o.object.sheet.figures;
-  figures.axes = viewAxesFor(o.object.sheet.up_axis);
+  figures.axes = viewAxesFor(o.object.sheet.up_axis, "figures.up_axis");
   validate(figures);
   validate(o.object.turntable);
   // Every flag given, in registration order: a rerun with other options redoes the objects.

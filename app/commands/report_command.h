@@ -16,7 +16,7 @@ void addReportFlags(CommandLine& cli, CLI::App* command, ReportRunOptions& optio
 
 /// Validates every option (before any work) and sets options.object.fingerprint from the
 /// flags given on `command`, except those that only steer the run (-o, --jobs, --shard, ...).
-/// Throws UsageError.
+/// Throws UsageError or OptionError.
 void prepareReport(const CLI::App& command, ReportRunOptions& options,
                    const std::string& first_mesh);
 

@@ -19,7 +19,7 @@ struct ScoreCommandOptions {
 
 /// Validates the options, reads the pairs file (before any analysis, so that a bad file
 /// costs nothing), analyses the mesh, scores every pair and writes DIR/score.json atomically.
-/// Prints its path. Throws UsageError, InputError (mesh or pairs file) or OutputError.
+/// Prints its path. Throws OptionError, InputError (mesh or pairs file) or OutputError.
 int runScore(const ScoreCommandOptions& options);
 
 /// Registers `score`.

@@ -33,7 +33,7 @@ int runSheet(const SheetCommandOptions& command_options) {
   // Every option is checked before the analysis starts (pbrt style).
   validate(options.analysis);
   FigureOptions figures = options.figures;
-  figures.axes = viewAxesFor(options.up_axis);
+  figures.axes = viewAxesFor(options.up_axis, "figures.up_axis");
   validate(figures);
   const std::filesystem::path dir = command_options.out_dir.empty()
                                         ? defaultOutputDir(options.analysis.mesh_path)

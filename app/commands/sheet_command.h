@@ -24,7 +24,7 @@ void addSheetFlags(CommandLine& cli, CLI::App* command, SheetOptions& options,
 
 /// Validates everything, analyses the mesh, draws and encodes every image in memory, and only
 /// then writes DIR/analysis.json, DIR/model.ply and the images (each atomically), so a failure
-/// leaves no partial output. Prints the sheet's path. Throws UsageError, InputError,
+/// leaves no partial output. Prints the sheet's path. Throws OptionError, InputError,
 /// OutputError, or std::runtime_error when no GL context can be made.
 int runSheet(const SheetCommandOptions& options);
 

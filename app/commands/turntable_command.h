@@ -20,7 +20,7 @@ struct TurntableCommandOptions {
 
 /// Validates everything, analyses the mesh and writes the two files (writeTurntable). Prints
 /// the MP4's path on stdout, warnings and (with --timings) the time split on stderr. Throws
-/// UsageError, InputError, OutputError, or std::runtime_error when no GL context can be made.
+/// OptionError, InputError, OutputError, or std::runtime_error when no GL context can be made.
 int runTurntable(const TurntableCommandOptions& options);
 
 /// Registers `turntable`.

@@ -88,10 +88,13 @@ void drawLabel(cv::Mat& image, render::TextRenderer& text, const std::string& la
 
 void validate(const FigureOptions& o) {
   if (o.panel_size < 128 || o.panel_size > 8192)
-    throw UsageError("--size must be in [128, 8192] pixels, got " + std::to_string(o.panel_size));
+    throw OptionError("figures.panel_size",
+                      "must be in [128, 8192] pixels, got " + std::to_string(o.panel_size));
   if (o.candidates < 0 || o.candidates > 999)
-    throw UsageError("--candidates must be in [0, 999], got " + std::to_string(o.candidates));
-  if (o.max_sheet_width < 512) throw UsageError("the sheet must be at least 512 pixels wide");
+    throw OptionError("figures.candidates",
+                      "must be in [0, 999], got " + std::to_string(o.candidates));
+  if (o.max_sheet_width < 512)
+    throw OptionError("figures.max_sheet_width", "must be at least 512 pixels");
 }
 
 FigureRenderer::FigureRenderer()

@@ -26,7 +26,7 @@ struct FigureOptions {
   int max_sheet_width = 4096;  ///< panels are downscaled in the sheet to keep it this narrow
 };
 
-/// Throws UsageError naming the first option out of range.
+/// Throws OptionError naming the first option out of range.
 void validate(const FigureOptions& options);
 
 /// What an object's sheet is made from (`sheet`, `run`, `report`, `batch`).

@@ -150,20 +150,23 @@ int frameDurationMs(int frame, double fps) {
 
 void validate(const TurntableOptions& o) {
   if (o.frames < 4 || o.frames > 3600)
-    throw UsageError("--frames must be in [4, 3600], got " + std::to_string(o.frames));
+    throw OptionError("turntable.frames", "must be in [4, 3600], got " + std::to_string(o.frames));
   if (o.size < 128 || o.size > 4096)
-    throw UsageError("--size must be in [128, 4096] pixels, got " + std::to_string(o.size));
+    throw OptionError("turntable.size",
+                      "must be in [128, 4096] pixels, got " + std::to_string(o.size));
   if (o.size % 2 != 0)
-    throw UsageError("--size must be even (H.264 needs even frame sizes; " +
-                     std::to_string(o.size) + " is not rounded), got " + std::to_string(o.size));
+    throw OptionError("turntable.size", "must be even (H.264 needs even frame sizes; " +
+                                            std::to_string(o.size) + " is not rounded), got " +
+                                            std::to_string(o.size));
   if (!(o.fps >= 1 && o.fps <= 120))
-    throw UsageError("--fps must be in [1, 120], got " + std::to_string(o.fps));
+    throw OptionError("turntable.fps", "must be in [1, 120], got " + std::to_string(o.fps));
   if (!(o.elevation_degrees >= -80 && o.elevation_degrees <= 80))
-    throw UsageError("--elevation must be in [-80, 80] degrees, got " +
-                     std::to_string(o.elevation_degrees));
+    throw OptionError("turntable.elevation_degrees",
+                      "must be in [-80, 80] degrees, got " + std::to_string(o.elevation_degrees));
   if (o.webp_quality < 1 || o.webp_quality > 100)
-    throw UsageError("--webp-quality must be in [1, 100], got " + std::to_string(o.webp_quality));
-  viewAxesFor(o.up_axis);
+    throw OptionError("turntable.webp_quality",
+                      "must be in [1, 100], got " + std::to_string(o.webp_quality));
+  viewAxesFor(o.up_axis, "turntable.up_axis");
   parseTurntableLayers(o.layers);
 }
 
@@ -175,7 +178,8 @@ TurntableTimings writeTurntable(const Analysis& analysis, const TurntableOptions
   const std::vector<TurntableLayer> layers = parseTurntableLayers(o.layers);
 
   Stopwatch stage;
-  const ObjectDisplay display = prepareObjectDisplay(analysis, viewAxesFor(o.up_axis));
+  const ObjectDisplay display =
+      prepareObjectDisplay(analysis, viewAxesFor(o.up_axis, "turntable.up_axis"));
   const TurntableScene scene = buildTurntableScene(analysis, display, layers);
   const int bar_height = captionBarHeight(o.size, scene.details.size());
   const int view_height = o.size - bar_height;

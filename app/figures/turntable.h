@@ -25,7 +25,7 @@ struct TurntableOptions {
   int webp_quality = 80;          ///< lossy WebP quality 1..100
 };
 
-/// Throws UsageError naming the first option out of range (an odd --size included: frames are
+/// Throws OptionError naming the first option out of range (an odd --size included: frames are
 /// not rounded, so that the files have the size asked for) or a layer name not understood.
 void validate(const TurntableOptions& options);
 
@@ -43,8 +43,8 @@ struct TurntableTimings {
 /// Renders the orbit of `analysis`'s object with `renderer` (its GL context reused) and writes
 /// DIR/turntable.mp4 and DIR/turntable.webp, each under a temporary name renamed when
 /// complete (the WebP first, the MP4 last); a failure leaves no partial file, no temporary,
-/// and not DIR if this call created it. Throws UsageError for bad options (validate) or a layer the
-/// analysis lacks (cc:J beyond the computed orders), OutputError naming a file that cannot be
+/// and not DIR if this call created it. Throws OptionError for bad options (validate) or a layer
+/// the analysis lacks (cc:J beyond the computed orders), OutputError naming a file that cannot be
 /// written or an H.264 encoder that is missing, std::runtime_error when rendering fails.
 TurntableTimings writeTurntable(const Analysis& analysis, const TurntableOptions& options,
                                 FigureRenderer& renderer, const std::filesystem::path& dir);

@@ -42,13 +42,13 @@ TurntableLayer parseOne(const std::string& name) {
         std::all_of(digits.begin(), digits.end(), [](char c) { return c >= '0' && c <= '9'; });
     const int order = numeric ? std::stoi(digits) : 0;
     if (order < 1 || order > kMaxLayerConeOrder)
-      throw UsageError("--layers: '" + name +
-                       "': the cone curvature order J of cc:J must be in [1, " +
-                       std::to_string(kMaxLayerConeOrder) + "]");
+      throw OptionError("turntable.layers",
+                        ": '" + name + "': the cone curvature order J of cc:J must be in [1, " +
+                            std::to_string(kMaxLayerConeOrder) + "]");
     return {TurntableLayerKind::kConeCurvature, order, "cc:" + std::to_string(order)};
   }
-  throw UsageError("--layers: unknown layer '" + name +
-                   "' (layers: kernels, cc:J, fit, grasp, safety)");
+  throw OptionError("turntable.layers",
+                    ": unknown layer '" + name + "' (layers: kernels, cc:J, fit, grasp, safety)");
 }
 
 }  // namespace
@@ -65,7 +65,8 @@ std::vector<TurntableLayer> parseTurntableLayers(const std::vector<std::string>&
       std::string item = list.substr(start, end - start);
       item.erase(0, item.find_first_not_of(' '));
       item.erase(item.find_last_not_of(' ') + 1);
-      if (item.empty()) throw UsageError("--layers: empty layer name in '" + list + "'");
+      if (item.empty())
+        throw OptionError("turntable.layers", ": empty layer name in '" + list + "'");
       split.push_back(item);
       start = end + 1;
     }
@@ -81,8 +82,9 @@ std::vector<TurntableLayer> parseTurntableLayers(const std::vector<std::string>&
     layers.push_back(layer);
     if (colorsObject(layer.kind)) {
       if (!surface.empty())
-        throw UsageError("--layers: '" + surface + "' and '" + layer.name +
-                         "' both colour the object; choose one of kernels, cc:J, fit");
+        throw OptionError("turntable.layers",
+                          ": '" + surface + "' and '" + layer.name +
+                              "' both colour the object; choose one of kernels, cc:J, fit");
       surface = layer.name;
     }
   }
@@ -122,8 +124,9 @@ TurntableScene buildTurntableScene(const Analysis& a, const ObjectDisplay& d,
       case TurntableLayerKind::kConeCurvature: {
         const std::optional<NodeScalar> cc = coneCurvatureScalar(a, layer.order);
         if (!cc)
-          throw UsageError("--layers " + layer.name + ": cone curvature was computed up to order " +
-                           std::to_string(a.model.cone_curvature.cols()));
+          throw OptionError("turntable.layers", layer.name +
+                                                    ": cone curvature was computed up to order " +
+                                                    std::to_string(a.model.cone_curvature.cols()));
         colorObjectBy(*cc);
         names.push_back("cone curvature CC" + subscript(layer.order));
         details.push_back("CC" + subscript(layer.order) +

@@ -33,7 +33,7 @@ struct TurntableLayer {
 std::vector<std::string> defaultTurntableLayers();
 
 /// Parses layer names (each may itself be a comma-separated list); an empty list means the
-/// default; repeats count once. Throws UsageError for an unknown name, a cone curvature order
+/// default; repeats count once. Throws OptionError for an unknown name, a cone curvature order
 /// outside 1..20, or two layers that both colour the object (kernels, cc:J, fit).
 std::vector<TurntableLayer> parseTurntableLayers(const std::vector<std::string>& names);
 
@@ -48,7 +48,7 @@ struct TurntableScene {
 };
 
 /// Builds the scene of `layers` on `display`. A grasp layer on an analysis without grasps
-/// draws nothing and says so in its detail line. Throws UsageError for a cone curvature order the
+/// draws nothing and says so in its detail line. Throws OptionError for a cone curvature order the
 /// analysis did not compute.
 TurntableScene buildTurntableScene(const Analysis& analysis, const ObjectDisplay& display,
                                    const std::vector<TurntableLayer>& layers);

@@ -4,7 +4,7 @@
 
 namespace dk {
 
-ViewAxes viewAxesFor(const std::string& up_axis) {
+ViewAxes viewAxesFor(const std::string& up_axis, const std::string& field) {
   using Vec3 = Eigen::Vector3d;
   std::string name = up_axis;
   double sign = 1;
@@ -20,7 +20,7 @@ ViewAxes viewAxesFor(const std::string& up_axis) {
   } else if (name == "z" || name == "Z") {
     up = Vec3::UnitZ();
   } else {
-    throw UsageError("--up must be x, y, z, -x, -y or -z, got '" + up_axis + "'");
+    throw OptionError(field, "must be x, y, z, -x, -y or -z, got '" + up_axis + "'");
   }
   ViewAxes axes;
   axes.up = sign * up;

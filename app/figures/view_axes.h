@@ -15,7 +15,8 @@ struct ViewAxes {
 };
 
 /// Axes with `up` along one signed coordinate axis ("x", "y", "z", "-x", "-y", "-z") and a
-/// front orthogonal to it. Throws UsageError for any other name.
-ViewAxes viewAxesFor(const std::string& up_axis);
+/// front orthogonal to it. Throws OptionError for `field` (the option that holds `up_axis`,
+/// "figures.up_axis" or "turntable.up_axis") for any other name.
+ViewAxes viewAxesFor(const std::string& up_axis, const std::string& field);
 
 }  // namespace dk

@@ -43,7 +43,7 @@ struct EvalOptions {
   int topK() const { return analysis.grasp.search.top_k; }
 };
 
-/// Throws UsageError naming the first bad option.
+/// Throws OptionError naming the first bad option.
 void validate(const EvalOptions& options);
 
 /// One ground-truth pair as it landed on TR.

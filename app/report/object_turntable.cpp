@@ -22,12 +22,8 @@ TurntableOptions turntableOptions(const ObjectTurntableOptions& o, const std::st
 void validate(const ObjectTurntableOptions& o) {
   if (o.frames < 0) throw OptionError("turntable.frames", "must be >= 0 (0: no turntable)");
   if (o.frames == 0) return;
-  try {
-    validate(turntableOptions(o, "z"));
-  } catch (const UsageError& e) {
-    // The turntable names its own flags (--frames, --size, --layers); say which ones here.
-    throw UsageError(std::string("--turntable-*: ") + e.what());
-  }
+  // Its OptionErrors name the turntable's fields, which the report binds to --turntable-*.
+  validate(turntableOptions(o, "z"));
 }
 
 void writeObjectTurntable(const Analysis& analysis, const ObjectTurntableOptions& o,

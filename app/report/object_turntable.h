@@ -17,11 +17,11 @@ struct ObjectTurntableOptions {
   std::vector<std::string> layers;  ///< empty: the turntable's default layers
 };
 
-/// Throws UsageError naming the first option out of range (as `turntable` checks them).
+/// Throws OptionError naming the first option out of range (as `turntable` checks them).
 void validate(const ObjectTurntableOptions& options);
 
 /// Writes DIR/turntable.mp4 and DIR/turntable.webp (nothing when frames = 0), the orbit about
-/// `up_axis`, quietly. Throws as writeTurntable (UsageError, OutputError, std::runtime_error).
+/// `up_axis`, quietly. Throws as writeTurntable (OptionError, OutputError, std::runtime_error).
 void writeObjectTurntable(const Analysis& analysis, const ObjectTurntableOptions& options,
                           const std::string& up_axis, FigureRenderer& renderer,
                           const std::filesystem::path& dir);

@@ -67,7 +67,7 @@ void writeObjectFiles(const ObjectJob& job, const ObjectOptions& options,
   const Analysis analysis = analyze(analysis_options);
   if (!renderer) renderer = std::make_unique<FigureRenderer>();
   FigureOptions figures = options.sheet.figures;
-  figures.axes = viewAxesFor(options.sheet.up_axis);
+  figures.axes = viewAxesFor(options.sheet.up_axis, "figures.up_axis");
   const SheetImages images = renderSheet(analysis, figures, *renderer);
   std::vector<EncodedFile> files = encodeSheet(images);
   files.insert(files.begin(), thumbnail(analysis, figures.axes, *renderer, options.thumbnail_px));

@@ -1,5 +1,6 @@
 // The engine's exceptions: input data that cannot be used, and options out of range. The
-// command line (app/commands/cli.cpp) maps them to exit codes and names the flag of a field.
+// command line (app/commands/command_line.cpp) maps them to exit codes and names the flag of a
+// field; its own UsageError is in app/commands/usage_error.h.
 #pragma once
 
 #include <stdexcept>
@@ -38,13 +39,6 @@ class OptionError : public std::runtime_error {
  private:
   std::string field_;
   std::string problem_;
-};
-
-/// A command line that cannot be run: a flag out of range, a missing or contradictory
-/// argument. Thrown by the command line only; the engine throws OptionError.
-class UsageError : public std::runtime_error {
- public:
-  explicit UsageError(const std::string& message) : std::runtime_error(message) {}
 };
 
 }  // namespace dk

@@ -124,9 +124,9 @@ TEST(TurntableLayers, ParsesListsOrdersAndRepeats) {
 
 TEST(TurntableLayers, RefusesUnknownNamesBadOrdersAndTwoSurfaces) {
   for (const char* bad : {"kernel", "cc:0", "cc:21", "cc:", "cc:x", "cc:2.5", "", "grasp,"})
-    EXPECT_THROW(parseTurntableLayers({std::string(bad)}), UsageError) << bad;
-  EXPECT_THROW(parseTurntableLayers({"kernels,cc:2"}), UsageError);
-  EXPECT_THROW(parseTurntableLayers({"fit", "kernels"}), UsageError);
+    EXPECT_THROW(parseTurntableLayers({std::string(bad)}), OptionError) << bad;
+  EXPECT_THROW(parseTurntableLayers({"kernels,cc:2"}), OptionError);
+  EXPECT_THROW(parseTurntableLayers({"fit", "kernels"}), OptionError);
 }
 
 TEST(TurntableOptions, ValidateRefusesOddAndAbsurdValues) {
@@ -136,15 +136,15 @@ TEST(TurntableOptions, ValidateRefusesOddAndAbsurdValues) {
     change(o);
     return o;
   };
-  EXPECT_THROW(validate(with([](TurntableOptions& o) { o.size = 721; })), UsageError);
-  EXPECT_THROW(validate(with([](TurntableOptions& o) { o.size = 64; })), UsageError);
-  EXPECT_THROW(validate(with([](TurntableOptions& o) { o.size = 100000; })), UsageError);
-  EXPECT_THROW(validate(with([](TurntableOptions& o) { o.frames = 0; })), UsageError);
-  EXPECT_THROW(validate(with([](TurntableOptions& o) { o.frames = 1000000; })), UsageError);
-  EXPECT_THROW(validate(with([](TurntableOptions& o) { o.fps = 0; })), UsageError);
-  EXPECT_THROW(validate(with([](TurntableOptions& o) { o.elevation_degrees = 90; })), UsageError);
-  EXPECT_THROW(validate(with([](TurntableOptions& o) { o.up_axis = "w"; })), UsageError);
-  EXPECT_THROW(validate(with([](TurntableOptions& o) { o.layers = {"nope"}; })), UsageError);
+  EXPECT_THROW(validate(with([](TurntableOptions& o) { o.size = 721; })), OptionError);
+  EXPECT_THROW(validate(with([](TurntableOptions& o) { o.size = 64; })), OptionError);
+  EXPECT_THROW(validate(with([](TurntableOptions& o) { o.size = 100000; })), OptionError);
+  EXPECT_THROW(validate(with([](TurntableOptions& o) { o.frames = 0; })), OptionError);
+  EXPECT_THROW(validate(with([](TurntableOptions& o) { o.frames = 1000000; })), OptionError);
+  EXPECT_THROW(validate(with([](TurntableOptions& o) { o.fps = 0; })), OptionError);
+  EXPECT_THROW(validate(with([](TurntableOptions& o) { o.elevation_degrees = 90; })), OptionError);
+  EXPECT_THROW(validate(with([](TurntableOptions& o) { o.up_axis = "w"; })), OptionError);
+  EXPECT_THROW(validate(with([](TurntableOptions& o) { o.layers = {"nope"}; })), OptionError);
 }
 
 TEST(TerminalProgress, TextsSayDoneRateAndTimeLeft) {
@@ -330,7 +330,7 @@ TEST(Turntable, AnOrderTheAnalysisLacksWritesNothing) {
   TurntableOptions o = smallOptions();
   o.layers = {"cc:15"};  // the analysis computes orders 1..10
   const fs::path dir = freshDir("cc15");
-  EXPECT_THROW(writeTurntable(cornerAnalysis(), o, figureRenderer(), dir), UsageError);
+  EXPECT_THROW(writeTurntable(cornerAnalysis(), o, figureRenderer(), dir), OptionError);
   EXPECT_FALSE(fs::exists(dir));
 }
 
@@ -393,11 +393,16 @@ TEST(TurntableCommand, BadInputAndUsageExitWithTheirCodesAndWriteNothing) {
       {{"turntable", box, "-o", out.string(), "--layers", "kernels,fit"}, kExitUsage},
       {{"turntable", box, "-o", out.string(), "--layers", "sparkles"}, kExitUsage},
       {{"turntable", box, "-o", out.string(), "--fps", "0"}, kExitUsage},
+      {{"turntable", box, "-o", out.string(), "--elevation", "90"}, kExitUsage},
+      {{"turntable", box, "-o", out.string(), "--webp-quality", "0"}, kExitUsage},
+      {{"turntable", box, "-o", out.string(), "--up", "w"}, kExitUsage},
   };
   for (const Case& c : cases) {
     const CommandRun r = dkgrasp(c.args, root);
     EXPECT_EQ(r.code, c.code) << c.args[3] << " " << r.err;
     EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
+    // A usage error names the flag typed, not the option's field.
+    if (c.code == kExitUsage) EXPECT_NE(r.err.find(c.args[4]), std::string::npos) << r.err;
     EXPECT_EQ(r.out, "");
     EXPECT_FALSE(fs::exists(out)) << "written for " << r.err;
   }

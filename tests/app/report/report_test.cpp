@@ -218,20 +218,27 @@ TEST_F(ReportTest, NamesThatCollideGetTheirOwnFoldersAndAreEscaped) {
 
 TEST_F(ReportTest, UsageErrors) {
   const fs::path out = root_ / "out";
-  const std::vector<std::vector<std::string>> cases = {
-      {"report", "-o", out.string()},                                    // no mesh
-      {"report", kBox},                                                  // no -o
-      {"report", kBox, "-o", out.string(), "--jobs", "0"},               // no worker
-      {"report", kBox, "-o", out.string(), "--size", "64"},              // panel too small
-      {"report", kBox, "-o", out.string(), "--turntable-frames", "-1"},  // negative frames
-      {"report", kBox, "-o", out.string(), "--turntable-size", "129"},   // odd: H.264 refuses
-      {"report", kBox, "-o", out.string(), "--turntable-layers", "kernels,nonsense"},
-      {"report", kBox, "-o", out.string(), "--merge", root_.string()},  // both
+  // Each message names the flag the user typed (the turntable's checks name their fields, which
+  // the report binds to --turntable-*).
+  const std::vector<std::pair<std::vector<std::string>, std::string>> cases = {
+      {{"report", "-o", out.string()}, "MESH"},                          // no mesh
+      {{"report", kBox}, "--out"},                                       // no -o
+      {{"report", kBox, "-o", out.string(), "--jobs", "0"}, "--jobs"},   // no worker
+      {{"report", kBox, "-o", out.string(), "--size", "64"}, "--size"},  // panel too small
+      {{"report", kBox, "-o", out.string(), "--up", "w"}, "--up"},
+      {{"report", kBox, "-o", out.string(), "--turntable-frames", "-1"}, "--turntable-frames"},
+      {{"report", kBox, "-o", out.string(), "--turntable-frames", "2"}, "--turntable-frames"},
+      // odd: H.264 refuses
+      {{"report", kBox, "-o", out.string(), "--turntable-size", "129"}, "--turntable-size"},
+      {{"report", kBox, "-o", out.string(), "--turntable-layers", "kernels,nonsense"},
+       "--turntable-layers: unknown layer 'nonsense'"},
+      {{"report", kBox, "-o", out.string(), "--merge", root_.string()}, "not both"},
   };
-  for (const std::vector<std::string>& args : cases) {
+  for (const auto& [args, mention] : cases) {
     const RunResult r = runDkgrasp(args, scratch_, 60);
     EXPECT_EQ(r.code(), kExitUsage) << args.back() << ": " << r.err;
     EXPECT_EQ(countOf(r.err, "\n"), 1u) << r.err;
+    EXPECT_NE(r.err.find(mention), std::string::npos) << mention << " not in: " << r.err;
     EXPECT_FALSE(fs::exists(out)) << args.back();
   }
 }
