@@ -19,33 +19,66 @@ namespace {
 
 constexpr std::size_t kTextProbeBytes = 512;
 constexpr int kAssimpOffMaxPolygon = 9;  // assimp's OFF reader drops larger faces silently
+// After a binary STL's last facet: fewer bytes than a facet are ignored whatever they are, and
+// up to this many zero bytes (padding to a block); anything else means the file is no STL.
+constexpr std::uintmax_t kMaxZeroPadding = 1 << 20;
 
-// assimp holds every facet of an ASCII STL in memory (some 370 bytes a triangle) before the
-// triangles could be counted; its "vertex" keywords are counted here first, streaming, so that
-// a file over the limit is refused before it is parsed.
-void checkAsciiStlCount(const std::string& path, const LoadOptions& options) {
-  std::FILE* file = std::fopen(path.c_str(), "rb");
-  if (file == nullptr) throw InputError(path, "cannot be opened for reading");
-  std::unique_ptr<std::FILE, int (*)(std::FILE*)> closer(file, &std::fclose);
-  constexpr std::string_view kKeyword = "vertex";
-  constexpr std::size_t kChunk = 1 << 20;
-  std::vector<char> buffer(kChunk + kKeyword.size());
-  std::size_t carried = 0;  // the last bytes of the previous chunk: a keyword may straddle two
-  long long vertices = 0;
-  for (std::size_t got; (got = std::fread(buffer.data() + carried, 1, kChunk, file)) > 0;) {
-    const std::string_view text(buffer.data(), carried + got);
-    for (std::size_t at = text.find(kKeyword); at != std::string_view::npos;
-         at = text.find(kKeyword, at + kKeyword.size())) {
-      ++vertices;
+bool isText(const std::string& head) {
+  return std::none_of(head.begin(), head.end(), [](char c) {
+    const auto u = static_cast<unsigned char>(c);
+    return u == 0 || (u < 32 && !std::isspace(u)) || u == 127;
+  });
+}
+
+// The first blank-separated word of `text` after `from`, lower case.
+std::string firstWord(const std::string& text, std::size_t from = 0) {
+  const std::size_t begin = text.find_first_not_of(" \t\r\n\f\v", from);
+  if (begin == std::string::npos) return "";
+  const std::size_t end = text.find_first_of(" \t\r\n\f\v", begin);
+  return lowerCase(text.substr(begin, end == std::string::npos ? end : end - begin));
+}
+
+// Whether a file whose size does not fit its binary header is meant as ASCII STL: its first word
+// is `solid`, and either its first bytes are text or its second line starts a facet or ends the
+// solid (an ASCII STL with a stray binary byte; a binary STL whose header starts with "solid"
+// goes on with binary data instead).
+bool isAsciiStl(const std::string& head) {
+  if (firstWord(head) != "solid") return false;
+  if (isText(head)) return true;
+  const std::size_t newline = head.find('\n');
+  if (newline == std::string::npos) return false;
+  const std::string second = firstWord(head, newline + 1);
+  return second == "facet" || second == "endsolid";
+}
+
+// Bytes after the last of a binary STL's `count` facets: fewer than a facet's 50 are ignored
+// (with a warning), and zero bytes up to kMaxZeroPadding; anything else means that the file is
+// not an STL (an executable renamed .stl, say) or that its count is wrong.
+void checkBinaryStlTail(const std::string& path, std::uintmax_t size, std::uint32_t count,
+                        LoadReport& report) {
+  const std::uintmax_t end = kBinaryStlHeader + kBinaryStlFacet * std::uintmax_t{count};
+  const std::uintmax_t extra = size - end;
+  bool zeros = false;
+  if (extra >= kBinaryStlFacet && extra <= kMaxZeroPadding) {
+    std::FILE* file = std::fopen(path.c_str(), "rb");
+    if (file == nullptr) throw InputError(path, "cannot be opened for reading");
+    std::unique_ptr<std::FILE, int (*)(std::FILE*)> closer(file, &std::fclose);
+    std::vector<char> tail(static_cast<std::size_t>(extra));
+    if (std::fseek(file, static_cast<long>(end), SEEK_SET) != 0 ||
+        std::fread(tail.data(), 1, tail.size(), file) != tail.size()) {
+      throw InputError(path, "read error");
     }
-    carried = std::min(text.size(), kKeyword.size() - 1);  // too short to hold a counted one
-    std::memmove(buffer.data(), text.data() + text.size() - carried, carried);
+    zeros = std::all_of(tail.begin(), tail.end(), [](char c) { return c == 0; });
   }
-  if (std::ferror(file)) throw InputError(path, "read error");
-  if (vertices / 3 > options.max_triangles) {
-    throw InputError(path, "too many triangles: " + std::to_string(vertices / 3) + " (limit " +
-                               std::to_string(options.max_triangles) + ")");
+  if (extra >= kBinaryStlFacet && !zeros) {
+    throw InputError(path, "not an STL file: its binary header claims " +
+                               plural(count, "triangle", "triangles") + " (" + std::to_string(end) +
+                               " bytes) but " + std::to_string(extra) +
+                               " more bytes follow (only zeros, or fewer than 50 bytes, may)");
   }
+  report.warnings.push_back("binary STL has " + std::to_string(extra) +
+                            (zeros ? " zero bytes" : " bytes") +
+                            " after its last triangle (ignored)");
 }
 
 }  // namespace
@@ -53,7 +86,7 @@ void checkAsciiStlCount(const std::string& path, const LoadOptions& options) {
 // assimp tells binary from ASCII STL by whether the header's triangle count matches the file
 // size; when the count lies it reports "failed to determine STL storage representation", or,
 // if the 80-byte header starts with "solid", reads the binary as an empty ASCII STL. Checking
-// here lets the message say what is wrong.
+// here lets the message say what is wrong; both kinds then have readers of their own.
 AssimpInput checkStl(const std::string& path, std::uintmax_t size, const LoadOptions& options,
                      LoadReport& report) {
   const std::string head = readFile(path, std::max(kTextProbeBytes, kBinaryStlHeader));
@@ -63,18 +96,13 @@ AssimpInput checkStl(const std::string& path, std::uintmax_t size, const LoadOpt
   const bool exact_binary = head.size() >= kBinaryStlHeader && expected == size;
 
   if (!exact_binary) {
-    const std::size_t first = head.find_first_not_of(" \t\r\n\f\v");
-    const bool text = std::none_of(head.begin(), head.end(), [](char c) {
-      const auto u = static_cast<unsigned char>(c);
-      return u == 0 || (u < 32 && !std::isspace(u)) || u == 127;
-    });
-    if (text) {
-      if (first != std::string::npos && head.compare(first, 5, "solid") == 0) {
-        checkAsciiStlCount(path, options);
-        return {};
-      }
-      throw InputError(path, "not an STL file: text that does not start with 'solid'");
+    if (isAsciiStl(head)) {
+      AssimpInput ascii;
+      ascii.ascii_stl = true;
+      return ascii;
     }
+    if (isText(head))
+      throw InputError(path, "not an STL file: text that does not start with 'solid'");
     if (size < kBinaryStlHeader) {
       throw InputError(path, "truncated binary STL: " + std::to_string(size) +
                                  " bytes, shorter than the 84-byte header");
@@ -91,11 +119,7 @@ AssimpInput checkStl(const std::string& path, std::uintmax_t size, const LoadOpt
     throw InputError(path, "too many triangles: " + std::to_string(count) + " (limit " +
                                std::to_string(options.max_triangles) + ")");
   }
-  if (!exact_binary) {
-    // Some writers pad the file: the header's count is trusted, the rest ignored.
-    report.warnings.push_back("binary STL has " + std::to_string(size - expected) +
-                              " bytes after its last triangle (ignored)");
-  }
+  if (!exact_binary) checkBinaryStlTail(path, size, count, report);
   AssimpInput binary;
   binary.binary_stl_facets = count;
   return binary;

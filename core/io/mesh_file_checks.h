@@ -17,10 +17,13 @@ struct AssimpInput {
   std::string hint;                   // format hint for reading from memory
   /// Set for a binary STL, with the facet count its header gives: read by readBinaryStl.
   std::optional<std::uint32_t> binary_stl_facets;
+  bool ascii_stl = false;  ///< an ASCII STL: read by readAsciiStl
 };
 
-/// Tells binary from ASCII STL and checks the counts; a binary STL is read by readBinaryStl.
-/// Warnings (padding after the last facet) go to `report`.
+/// Tells binary from ASCII STL and checks a binary one's count against the file size; both are
+/// read by our readers (readBinaryStl, readAsciiStl), not assimp. After a binary STL's last
+/// facet, fewer than 50 bytes or up to 1 MiB of zeros are ignored with a warning in `report`;
+/// more is refused (not an STL file).
 AssimpInput checkStl(const std::string& path, std::uintmax_t size, const LoadOptions& options,
                      LoadReport& report);
 

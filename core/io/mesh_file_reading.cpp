@@ -2,6 +2,8 @@
 
 #include <algorithm>
 #include <cctype>
+#include <charconv>
+#include <cstdlib>
 #include <fstream>
 #include <iterator>
 
@@ -30,6 +32,17 @@ bool isLineSpace(char c) { return c == ' ' || c == '\t' || c == '\r' || c == '\v
 
 bool isBinaryByte(unsigned char c) {
   return (c < 32 && c != '\t' && c != '\n' && c != '\v' && c != '\f' && c != '\r') || c == 127;
+}
+
+std::optional<double> parseCoordinate(std::string_view word) {
+  if (!word.empty() && word[0] == '+') word.remove_prefix(1);
+  double value = 0.0;
+  const auto [end, error] = std::from_chars(word.data(), word.data() + word.size(), value);
+  if (end != word.data() + word.size() || word.empty()) return std::nullopt;
+  if (error == std::errc::result_out_of_range)
+    return std::strtod(std::string(word).c_str(), nullptr);
+  if (error != std::errc()) return std::nullopt;
+  return value;
 }
 
 std::string_view nextWord(std::string_view& line) {

@@ -5,6 +5,7 @@
 
 #include <cstddef>
 #include <cstdint>
+#include <optional>
 #include <string>
 #include <string_view>
 
@@ -40,6 +41,10 @@ bool isLineSpace(char c);
 
 /// Bytes no text file holds (NUL and the other C0 controls but TAB, LF, VT, FF, CR, and DEL).
 bool isBinaryByte(unsigned char c);
+
+/// A coordinate written as a decimal number (a leading '+' allowed, "nan" and "inf" too);
+/// out-of-range values become +-Inf or 0 as strtod makes them. nullopt for anything else.
+std::optional<double> parseCoordinate(std::string_view word);
 
 /// The next blank-separated word of `line`, which loses it and what came before.
 std::string_view nextWord(std::string_view& line);

@@ -1,6 +1,6 @@
-// The only file that sees assimp: the rest of core gets a plain TriangleMesh. OBJ and binary
-// STL have readers of their own (obj_reader, binary_stl_reader); STL, OFF and PLY files are
-// checked (mesh_file_checks) before assimp reads them.
+// The only file that sees assimp: the rest of core gets a plain TriangleMesh. OBJ and STL have
+// readers of their own (obj_reader, binary_stl_reader, ascii_stl_reader); OFF and PLY files are
+// checked (mesh_file_checks, ply_file_check) before assimp reads them.
 #include "core/io/mesh_loading.h"
 
 #include <assimp/postprocess.h>
@@ -20,6 +20,7 @@
 #include <utility>
 #include <vector>
 
+#include "core/io/ascii_stl_reader.h"
 #include "core/io/binary_stl_reader.h"
 #include "core/io/mesh_file_checks.h"
 #include "core/io/mesh_file_reading.h"
@@ -39,6 +40,7 @@ using mesh_io::checkPly;
 using mesh_io::checkStl;
 using mesh_io::lowerCase;
 using mesh_io::plural;
+using mesh_io::readAsciiStl;
 using mesh_io::readBinaryStl;
 using mesh_io::readObj;
 using mesh_io::SceneCounts;
@@ -269,8 +271,8 @@ LoadedMesh readMeshFile(const std::string& path, const LoadOptions& options) {
   std::string extension = fs::path(path).extension().string();
   report.format = lowerCase(extension.empty() ? extension : extension.substr(1));
 
-  // OBJ and binary STL have readers of their own (see readObj, readBinaryStl); STL, OFF and PLY
-  // are checked before assimp reads them.
+  // OBJ and STL have readers of their own (readObj, readBinaryStl, readAsciiStl; checkStl tells
+  // binary from ASCII); OFF and PLY are checked before assimp reads them.
   long merged_corners = 0;
   auto [mesh, counts] = [&]() -> std::pair<TriangleMesh, SceneCounts> {
     if (report.format == "obj") return readObj(path, options, report);
@@ -278,6 +280,7 @@ LoadedMesh readMeshFile(const std::string& path, const LoadOptions& options) {
     if (report.format == "stl") input = checkStl(path, size, options, report);
     if (input.binary_stl_facets)
       return readBinaryStl(path, *input.binary_stl_facets, merged_corners);
+    if (input.ascii_stl) return readAsciiStl(path, options, report, merged_corners);
     if (report.format == "off") input = checkOff(path, options);
     if (report.format == "ply") input = checkPly(path, size, options);
     return readWithAssimp(path, input, options);

@@ -38,18 +38,6 @@ bool isOtherObjStatement(std::string_view word) {
   return std::find(std::begin(kKnown), std::end(kKnown), word) != std::end(kKnown);
 }
 
-// A coordinate; out-of-range values become +-Inf or 0 as strtod makes them.
-std::optional<double> parseCoordinate(std::string_view word) {
-  if (!word.empty() && word[0] == '+') word.remove_prefix(1);
-  double value = 0.0;
-  const auto [end, error] = std::from_chars(word.data(), word.data() + word.size(), value);
-  if (end != word.data() + word.size() || word.empty()) return std::nullopt;
-  if (error == std::errc::result_out_of_range)
-    return std::strtod(std::string(word).c_str(), nullptr);
-  if (error != std::errc()) return std::nullopt;
-  return value;
-}
-
 // Rows appended to an Eigen matrix whose capacity doubles; conservativeResize of a row-major
 // matrix reallocates in place (mremap for large blocks), so growth copies and touches nothing
 // twice.

@@ -59,7 +59,7 @@ const CorpusCase kCorpusCases[] = {
     {"truncated.stl", kExitBadInput, "binary STL header claims 12 triangles but the file holds 5"},
     {"stl_count_too_high.stl", kExitBadInput, "claims 100 triangles but the file holds 12"},
     {"stl_count_4_billion.stl", kExitBadInput, "claims 4294967295 triangles but the file holds 12"},
-    {"stl_solid_named_bad_alloc.stl", kExitBadInput, "The mesh bad_alloc contains no vertices"},
+    {"stl_solid_named_bad_alloc.stl", kExitBadInput, "no triangles in the file"},
     {"stl_solid_header_count_lies.stl", kExitBadInput,
      "claims 100 triangles but the file holds 12"},
     {"stl_shorter_than_header.stl", kExitBadInput, "shorter than the 84-byte header"},
@@ -100,7 +100,20 @@ const CorpusCase kCorpusCases[] = {
      "no triangles in the file (only points and lines)"},
     {"only_comments.obj", kExitBadInput, "no vertices or faces in the file"},
     {"vertices_only.obj", kExitBadInput, "no triangles in the file"},
-    {"ascii_stl_truncated.stl", kExitBadInput, "cannot be read as a mesh"},
+    {"ascii_stl_truncated.stl", kExitBadInput,
+     "ASCII STL line 12: expected a vertex coordinate, found the end of the file"},
+    {"ascii_stl_four_vertices.stl", kExitBadInput,
+     "ASCII STL line 14: facet 1 (line 9) has a fourth vertex: STL facets are triangles"},
+    {"ascii_stl_misspelt_keyword.stl", kExitBadInput,
+     "ASCII STL line 5: expected 'vertex' or 'endloop', found 'vertx'"},
+    {"ascii_stl_stray_binary_byte.stl", kExitBadInput,
+     "ASCII STL line 4: expected a vertex coordinate, found '0.0?'"},
+    {"stl_executable_renamed.stl", kExitBadInput,
+     "not an STL file: its binary header claims 64 triangles (3284 bytes) but 812 more bytes "
+     "follow"},
+    {"stl_count_too_low.stl", kExitBadInput,
+     "not an STL file: its binary header claims 10 triangles (584 bytes) but 100 more bytes "
+     "follow"},
     // Loaded, with repairs or warnings: exit 0.
     {"single_triangle.obj", kExitOk, "open surface: 3 boundary edges in 1 loop"},
     {"flat_grid.obj", kExitOk, "open surface: 20 boundary edges in 1 loop"},
@@ -117,8 +130,13 @@ const CorpusCase kCorpusCases[] = {
      "orientation: 4 faces flipped to agree with their neighbours"},
     {"genus3_plate.obj", kExitOk, "genus 3 (not genus 0: the model may bridge holes)"},
     {"été cube 3.obj", kExitOk, ""},
-    {"stl_count_too_low.stl", kExitOk,
-     "binary STL has 100 bytes after its last triangle (ignored)"},
+    {"stl_trailing_bytes_under_one_facet.stl", kExitOk,
+     "binary STL has 2 bytes after its last triangle (ignored)"},
+    {"stl_zero_padding.stl", kExitOk,
+     "binary STL has 340 zero bytes after its last triangle (ignored)"},
+    {"ascii_stl_upper_case.stl", kExitOk, ""},
+    {"ascii_stl_no_endsolid.stl", kExitOk,
+     "ASCII STL ends without 'endsolid' (line 29): truncated after a facet?"},
     {"duplicate_face.obj", kExitOk, "dropped 1 duplicate face"},
     {"fin_both_windings.obj", kExitOk, "dropped 2 faces present with both windings"},
     {"degenerate_faces.obj", kExitOk, "dropped 2 degenerate faces (repeated vertex or zero area)"},
@@ -136,7 +154,7 @@ const CorpusCase kCorpusCases[] = {
 const char* const kLoadingWarnings[] = {
     "dropped",      "open surface", "non-manifold", "inconsistent orientation",
     "orientation:", "components",   "genus",        "ignored",
-    "unused vert",  "binary STL",   "split "};
+    "unused vert",  "binary STL",   "ASCII STL",    "split "};
 
 using Outcome = test::BinaryRun;
 

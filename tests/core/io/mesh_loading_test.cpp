@@ -17,20 +17,15 @@
 
 #include "core/mesh/mesh_repair.h"
 #include "core/util/errors.h"
+#include "tests/core/io/mesh_file_fixture.h"
 
 namespace dk {
 namespace {
 
 namespace fs = std::filesystem;
-
-std::string dataPath(const std::string& name) {
-  return std::string(DKGRASP_TEST_DATA) + "/" + name;
-}
-
-std::string readBytes(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  return std::string(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
-}
+using test::dataPath;
+using test::MeshLoadingFileTest;
+using test::readBytes;
 
 Eigen::AlignedBox3d boundingBox(const TriangleMesh& mesh) {
   Eigen::AlignedBox3d box;
@@ -234,65 +229,6 @@ TEST(MeshLoadingTest, HonoursMaxTrianglesAtTheLimit) {
 // ---------------------------------------------------------------------------------------------
 // Small files written at test time: edge cases and every kind of bad input.
 
-class MeshLoadingFileTest : public ::testing::Test {
- protected:
-  void SetUp() override {
-    const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
-    dir_ = fs::path(::testing::TempDir()) /
-           ("dkgrasp_loading_" + std::to_string(::getpid()) + "_" + info->name());
-    fs::remove_all(dir_);
-    fs::create_directories(dir_);
-  }
-  void TearDown() override {
-    std::error_code ignored;
-    fs::permissions(dir_, fs::perms::owner_all, fs::perm_options::add, ignored);
-    for (const auto& entry : fs::directory_iterator(dir_, ignored)) {
-      fs::permissions(entry.path(), fs::perms::owner_all, fs::perm_options::add, ignored);
-    }
-    fs::remove_all(dir_, ignored);
-  }
-
-  std::string write(const std::string& name, const std::string& bytes) const {
-    const std::string path = (dir_ / name).string();
-    std::ofstream(path, std::ios::binary) << bytes;
-    return path;
-  }
-
-  // Binary STL of the test box with `count` written in its header and `facets` facets kept.
-  std::string writeStl(const std::string& name, std::uint32_t count, int facets,
-                       const std::string& header = "") const {
-    std::string bytes = readBytes(dataPath("box_25mm.stl"));
-    bytes.resize(84 + 50 * static_cast<std::size_t>(facets));
-    if (!header.empty())
-      std::memcpy(bytes.data(), header.data(), std::min<std::size_t>(80, header.size()));
-    std::memcpy(bytes.data() + 80, &count, sizeof count);
-    return write(name, bytes);
-  }
-
-  // Asserts that loading fails with InputError naming the file, in one line that starts in
-  // lower case (or with an acronym such as "NaN" or "OFF"), mentioning `expected`.
-  void expectInputError(const std::string& path, const std::string& expected,
-                        const LoadOptions& options = {}) const {
-    try {
-      loadMesh(path, options);
-      ADD_FAILURE() << path << ": loaded, expected an error containing \"" << expected << "\"";
-    } catch (const InputError& e) {
-      EXPECT_EQ(e.file(), path);
-      EXPECT_EQ(std::string(e.what()), path + ": " + e.problem());
-      const std::string& problem = e.problem();
-      ASSERT_FALSE(problem.empty());
-      EXPECT_EQ(problem.find('\n'), std::string::npos) << problem;
-      const std::string word = problem.substr(0, problem.find(' '));
-      const auto upper = std::count_if(word.begin(), word.end(),
-                                       [](unsigned char c) { return std::isupper(c) != 0; });
-      EXPECT_TRUE(!std::isupper(static_cast<unsigned char>(problem[0])) || upper >= 2) << problem;
-      EXPECT_NE(problem.find(expected), std::string::npos) << problem;
-    }
-  }
-
-  fs::path dir_;
-};
-
 const char* const kTetrahedronObj =
     "v 0 0 0\nv 1 0 0\nv 0 1 0\nv 0 0 1\nf 1 3 2\nf 1 2 4\nf 1 4 3\nf 2 3 4\n";
 
@@ -378,16 +314,6 @@ TEST_F(MeshLoadingFileTest, BinaryStlWithSolidHeaderAndLyingCount) {
 TEST_F(MeshLoadingFileTest, BinaryStlWithSolidHeaderAndTrueCountIsBinary) {
   const LoadedMesh loaded = loadMesh(writeStl("solid.stl", 12, 12, "solid box"));
   EXPECT_EQ(loaded.mesh.triangleCount(), 12);
-}
-
-TEST_F(MeshLoadingFileTest, BinaryStlWithPaddingAfterTheLastTriangle) {
-  // The header says 10: trust it, ignore the two facets after them, and say so.
-  const LoadedMesh loaded = loadMesh(writeStl("padded.stl", 10, 12));
-  EXPECT_EQ(loaded.report.file_faces, 10);
-  EXPECT_EQ(loaded.mesh.triangleCount(), 10);
-  ASSERT_EQ(loaded.report.warnings.size(), 1u);
-  EXPECT_EQ(loaded.report.warnings[0],
-            "binary STL has 100 bytes after its last triangle (ignored)");
 }
 
 TEST_F(MeshLoadingFileTest, BinaryStlWithoutTriangles) {
@@ -625,7 +551,9 @@ TEST_F(MeshLoadingFileTest, OffLinesAfterTheLastFaceAreIgnored) {
 
 // An ASCII STL's facets are counted before assimp parses (and holds) them. A "vertex" keyword
 // is placed across the counter's 1 MiB read boundary: the count must still be exact.
-TEST_F(MeshLoadingFileTest, AsciiStlOverTheTriangleLimitIsRefusedBeforeParsing) {
+// Facets beyond the limit are counted, not stored; the file is read in chunks, and a word may
+// straddle two.
+TEST_F(MeshLoadingFileTest, AsciiStlOverTheTriangleLimitIsCountedNotStored) {
   constexpr std::size_t kBoundary = std::size_t{1} << 20;
   constexpr int kFacets = 12000;
   std::string stl = "solid strip\n";
@@ -647,7 +575,10 @@ TEST_F(MeshLoadingFileTest, AsciiStlOverTheTriangleLimitIsRefusedBeforeParsing) 
   const std::string path = write("strip.stl", stl);
   expectInputError(path, "too many triangles: 12000 (limit 11999)", options);
   options.max_triangles = kFacets;
-  EXPECT_EQ(readMeshFile(path, options).mesh.triangleCount(), kFacets);
+  const LoadedMesh loaded = readMeshFile(path, options);
+  EXPECT_EQ(loaded.mesh.triangleCount(), kFacets);
+  EXPECT_EQ(boundingBox(loaded.mesh).max(), Eigen::Vector3d(kFacets, 1, 0));
+  EXPECT_EQ(loaded.mesh.vertexCount(), 2 * kFacets + 1);  // corners shared along the strip
 }
 
 TEST_F(MeshLoadingFileTest, ObjExtentOutOfRange) {

@@ -92,6 +92,22 @@ def stl_binary(triangles, count=None, header=b"dkgrasp bad-input corpus"):
                                                       count) + body
 
 
+def stl_ascii(triangles, name="tetrahedron", extra_vertex=None, end=True, upper=False):
+    """ASCII STL, 7 lines a facet after the solid line: facet k starts on line 2 + 7 k.
+    extra_vertex=(k, p) gives facet k a fourth vertex p."""
+    lines = ["solid %s" % name]
+    for k, corners in enumerate(triangles):
+        if extra_vertex is not None and extra_vertex[0] == k:
+            corners = list(corners) + [extra_vertex[1]]
+        lines += ["  facet normal 0 0 0", "    outer loop"]
+        lines += ["      vertex %r %r %r" % tuple(float(x) for x in c) for c in corners]
+        lines += ["    endloop", "  endfacet"]
+    if end:
+        lines.append("endsolid %s" % name)
+    text = "\n".join(lines) + "\n"
+    return text.upper() if upper else text
+
+
 def box_stl():
     with open(BOX_STL, "rb") as f:
         return f.read()
@@ -185,6 +201,23 @@ write("only_points_and_lines.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nv 0 0 1\n"
       "p 1\np 2 3\nl 1 2\nl 2 3 4\nf 1 2\n")
 write("only_comments.obj", "# an OBJ file\n# with nothing in it but comments\n\n")
 write("vertices_only.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nv 0 0 1\n")
+tet_corners = [[tet_v[i] for i in t] for t in tet_f]
+# OpenSCAD's test file toomanyvertices.stl: a facet with four vertices (facet 1, line 9).
+write("ascii_stl_four_vertices.stl", stl_ascii(tet_corners, extra_vertex=(1, (1, 1, 1))))
+write("ascii_stl_misspelt_keyword.stl", stl_ascii(tet_corners).replace("vertex", "vertx", 2)
+      .replace("vertx", "vertex", 1))  # the second vertex, on line 5
+# A NUL after the first coordinate of line 4: the first 512 bytes are not text any more, and the
+# loader took the file for a binary STL ("header claims 538976288 triangles but the file
+# holds 9").
+write("ascii_stl_stray_binary_byte.stl", stl_ascii(tet_corners).replace(
+    "vertex 0.0 0.0 0.0", "vertex 0.0\0 0.0 0.0", 1))
+# An executable renamed .stl, like /bin/ls (an ELF header; bytes 80-83 of /bin/ls say 64):
+# its size is not that of 64 facets, and what follows them is not padding.
+elf = bytearray(garbage(6))
+elf[0:16] = b"\x7fELF\x02\x01\x01" + bytes(9)
+struct.pack_into("<I", elf, 80, 64)
+write("stl_executable_renamed.stl", bytes(elf))
+write("stl_count_too_low.stl", box[:80] + struct.pack("<I", 10) + box[84:])
 write("ascii_stl_truncated.stl",
       "solid cut\nfacet normal 0 0 1\n outer loop\n  vertex 0 0 0\n  vertex 1 0 0\n"
       "  vertex 0 1 0\n endloop\nendfacet\nfacet normal 0 0 1\n outer loop\n  vertex 0 0 1\n"
@@ -229,7 +262,11 @@ write("cube_vertex_pulled_far.obj",
 write("genus3_plate.obj", obj(*voxel_surface(
     [(x, y, 0) for x in range(7) for y in range(3) if not (y == 1 and x in (1, 3, 5))])))
 write("été cube 3.obj", obj(*cube(scale=2.0)))
-write("stl_count_too_low.stl", box[:80] + struct.pack("<I", 10) + box[84:])
+# After the last facet: fewer bytes than a facet (a line end), and zeros to a 1024-byte block.
+write("stl_trailing_bytes_under_one_facet.stl", box + b"\r\n")
+write("stl_zero_padding.stl", box + bytes(1024 - len(box)))
+write("ascii_stl_upper_case.stl", stl_ascii(tet_corners, upper=True).replace("\n", "\r\n"))
+write("ascii_stl_no_endsolid.stl", stl_ascii(tet_corners, end=False))
 write("duplicate_face.obj", obj(v, f + [f[4]]))
 # A triangle through the cube's middle, wound both ways: a zero-thickness sheet inside.
 write("fin_both_windings.obj", obj(v, f + [(0, 2, 6), (0, 6, 2)]))
