@@ -6,6 +6,7 @@
 #include <assimp/postprocess.h>
 #include <assimp/scene.h>
 
+#include <Eigen/Eigenvalues>
 #include <Eigen/Geometry>
 #include <algorithm>
 #include <assimp/Importer.hpp>
@@ -52,6 +53,11 @@ namespace fs = std::filesystem;
 constexpr std::size_t kMaxReasonLength = 160;
 constexpr double kSmallestExtent = 1e-100;  // bounding-box diagonal, input units
 constexpr double kLargestExtent = 1e100;
+// Thinner than this fraction of the bounding-box diagonal, a mesh is flat: a sheet with no
+// volume between its sides, which the model (a closed surface around a solid) cannot represent
+// and no two-finger grasp closes around. A sheet of paper on an A4 page is 3e-4 of its
+// diagonal; float32 geometry (Embree) resolves 1e-7.
+constexpr double kFlatThickness = 1e-4;
 
 // assimp's messages may span lines, end with a period and repeat the full path.
 std::string oneLine(std::string reason, const std::string& path) {
@@ -239,6 +245,31 @@ std::pair<TriangleMesh, SceneCounts> readWithAssimp(const std::string& path,
   return {std::move(mesh), counts};
 }
 
+// The extent of the mesh across its plane of least spread (the eigenvector of the smallest
+// eigenvalue of the vertices' covariance): 0 for a flat mesh, and the thickness of a thin slab.
+double thicknessAcrossBestPlane(const TriangleMesh& mesh) {
+  const Eigen::RowVector3d centroid = mesh.vertices.colwise().mean();
+  const Eigen::MatrixX3d centred = mesh.vertices.rowwise() - centroid;
+  const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> solver(centred.transpose() * centred);
+  const Eigen::VectorXd across = centred * solver.eigenvectors().col(0);  // ascending order
+  return across.maxCoeff() - across.minCoeff();
+}
+
+// Refuses a flat or nearly flat mesh (see kFlatThickness).
+void checkNotFlat(const std::string& path, const TriangleMesh& mesh) {
+  Eigen::AlignedBox3d box;
+  for (int i = 0; i < mesh.vertexCount(); ++i) box.extend(mesh.vertices.row(i).transpose());
+  const double diagonal = box.diagonal().norm();
+  const double thickness = thicknessAcrossBestPlane(mesh);
+  if (thickness >= kFlatThickness * diagonal) return;
+  std::ostringstream text;
+  text.precision(3);
+  text << "flat: all vertices lie in a slab " << thickness << " thick, under " << kFlatThickness
+       << " of the bounding-box diagonal (" << diagonal
+       << "); the grasp model needs a solid with volume, not a sheet";
+  throw InputError(path, text.str());
+}
+
 }  // namespace
 
 std::vector<std::string> LoadedMesh::warnings() const {
@@ -373,6 +404,7 @@ LoadedMesh loadMesh(const std::string& path, const LoadOptions& options) {
     }
     throw InputError(path, why);
   }
+  checkNotFlat(path, mesh);
   report.vertices_welded += clean.vertices_welded;  // after the corners merged while reading
   report.unused_vertices_removed = clean.unused_vertices_removed;
   report.degenerate_faces_dropped = clean.degenerate_faces_dropped;

@@ -60,14 +60,15 @@ struct LoadedMesh {
 /// points and lines, welds and cleans it (cleanMesh), repairs its orientation and finds its
 /// topology. Throws InputError naming the file when it is
 /// missing, unreadable, empty, not a mesh, holds NaN/Inf or zero extent, has no triangle left,
-/// or has more than options.max_triangles; OptionError for invalid options.
+/// is flat (thinner than 1e-4 of its bounding-box diagonal, after cleaning), or has more than
+/// options.max_triangles; OptionError for invalid options.
 LoadedMesh loadMesh(const std::string& path, const LoadOptions& options = {});
 
 /// The first half of loadMesh: the file's triangles as the reader delivers them (merged,
 /// triangulated, points and lines dropped; nothing welded or removed, except that an STL's
 /// corners at identical positions are merged while reading and counted in vertices_welded),
 /// with the report's file counts, notes and warnings so far. Throws as loadMesh, except for
-/// "no triangles left".
+/// "no triangles left" and "flat".
 LoadedMesh readMeshFile(const std::string& path, const LoadOptions& options = {});
 
 }  // namespace dk

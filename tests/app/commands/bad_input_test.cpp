@@ -114,9 +114,12 @@ const CorpusCase kCorpusCases[] = {
     {"stl_count_too_low.stl", kExitBadInput,
      "not an STL file: its binary header claims 10 triangles (584 bytes) but 100 more bytes "
      "follow"},
+    {"single_triangle.obj", kExitBadInput, "flat: all vertices lie in a slab 0 thick"},
+    {"flat_grid.obj", kExitBadInput, "flat: all vertices lie in a slab 0 thick"},
+    {"near_flat_slab.obj", kExitBadInput,
+     "flat: all vertices lie in a slab 1e-05 thick, under 0.0001 of the bounding-box diagonal "
+     "(1.41)"},
     // Loaded, with repairs or warnings: exit 0.
-    {"single_triangle.obj", kExitOk, "open surface: 3 boundary edges in 1 loop"},
-    {"flat_grid.obj", kExitOk, "open surface: 20 boundary edges in 1 loop"},
     {"coordinates_1e30.obj", kExitOk, ""},
     {"coordinates_1e-30.obj", kExitOk, ""},
     {"far_from_origin.obj", kExitOk, ""},

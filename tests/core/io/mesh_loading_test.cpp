@@ -171,14 +171,16 @@ TEST(MeshLoadingTest, ReadMeshFileMergesOnlyIdenticalStlCorners) {
 
 TEST(MeshLoadingTest, ReadMeshFileLeavesUnusedAndDegenerateElements) {
   const std::string path = ::testing::TempDir() + "/dkgrasp_read_raw.off";
-  std::ofstream(path) << "OFF\n5 2 0\n0 0 0\n1 0 0\n0 1 0\n9 9 9\n2 0 0\n3 0 1 2\n3 0 1 4\n";
+  // A tetrahedron, an unused vertex (9 9 9) and a face on three collinear points.
+  std::ofstream(path) << "OFF\n6 5 0\n0 0 0\n1 0 0\n0 1 0\n9 9 9\n2 0 0\n0 0 1\n"
+                         "3 0 2 1\n3 0 1 5\n3 0 5 2\n3 1 2 5\n3 0 1 4\n";
   const LoadedMesh raw = readMeshFile(path);
   const LoadedMesh loaded = loadMesh(path);
   fs::remove(path);
-  EXPECT_EQ(raw.mesh.vertexCount(), 5);
-  EXPECT_EQ(raw.mesh.triangleCount(), 2);
-  EXPECT_EQ(loaded.mesh.vertexCount(), 3);
-  EXPECT_EQ(loaded.mesh.triangleCount(), 1);
+  EXPECT_EQ(raw.mesh.vertexCount(), 6);
+  EXPECT_EQ(raw.mesh.triangleCount(), 5);
+  EXPECT_EQ(loaded.mesh.vertexCount(), 4);
+  EXPECT_EQ(loaded.mesh.triangleCount(), 4);
   EXPECT_EQ(loaded.report.degenerate_faces_dropped, 1);
 }
 
@@ -343,9 +345,10 @@ TEST_F(MeshLoadingFileTest, InfCoordinate) {
 }
 
 TEST_F(MeshLoadingFileTest, NanInAnUnusedVertexIsOnlyAWarning) {
-  const LoadedMesh loaded =
-      loadMesh(write("unused.off", "OFF\n4 1 0\n0 0 0\n1 0 0\nnan 0 0\n0 1 0\n3 0 1 3\n"));
-  EXPECT_EQ(loaded.mesh.vertexCount(), 3);
+  const LoadedMesh loaded = loadMesh(write("unused.off",
+                                           "OFF\n5 4 0\n0 0 0\n1 0 0\nnan 0 0\n0 1 0\n0 0 1\n"
+                                           "3 0 3 1\n3 0 1 4\n3 0 4 3\n3 1 3 4\n"));
+  EXPECT_EQ(loaded.mesh.vertexCount(), 4);
   EXPECT_EQ(loaded.report.unused_vertices_removed, 1);
   ASSERT_EQ(loaded.report.warnings.size(), 1u);
   EXPECT_NE(loaded.report.warnings[0].find("NaN or Inf"), std::string::npos);
@@ -403,11 +406,12 @@ TEST_F(MeshLoadingFileTest, OffWithCountsOnTheKeywordLineAndColours) {
 }
 
 TEST_F(MeshLoadingFileTest, OffKeepsUnusedVerticesUntilCleaning) {
-  const LoadedMesh loaded =
-      loadMesh(write("unused.off", "OFF\n4 1 0\n0 0 0\n1 0 0\n5 5 5\n0 1 0\n3 0 1 3\n"));
-  EXPECT_EQ(loaded.report.file_vertices, 4);
+  const LoadedMesh loaded = loadMesh(write("unused.off",
+                                           "OFF\n5 4 0\n0 0 0\n1 0 0\n5 5 5\n0 1 0\n0 0 1\n"
+                                           "3 0 3 1\n3 0 1 4\n3 0 4 3\n3 1 3 4\n"));
+  EXPECT_EQ(loaded.report.file_vertices, 5);
   EXPECT_EQ(loaded.report.unused_vertices_removed, 1);
-  EXPECT_EQ(loaded.mesh.vertexCount(), 3);
+  EXPECT_EQ(loaded.mesh.vertexCount(), 4);
 }
 
 TEST_F(MeshLoadingFileTest, OffHeaderClaimsMoreFacesThanTheFileHolds) {
@@ -445,7 +449,8 @@ TEST_F(MeshLoadingFileTest, ObjCornerFormsNegativeIndicesCrlfAndBom) {
 }
 
 TEST_F(MeshLoadingFileTest, ObjForwardReferencesAreResolvedAtTheEnd) {
-  const LoadedMesh loaded = loadMesh(write("forward.obj", "f 1 2 3\nv 0 0 0\nv 1 0 0\nv 0 1 0\n"));
+  const LoadedMesh loaded =
+      readMeshFile(write("forward.obj", "f 1 2 3\nv 0 0 0\nv 1 0 0\nv 0 1 0\n"));
   EXPECT_EQ(loaded.mesh.triangleCount(), 1);
 }
 
@@ -476,7 +481,7 @@ TEST_F(MeshLoadingFileTest, ObjUnknownStatementsAreAWarning) {
 TEST_F(MeshLoadingFileTest, ObjConcaveQuadIsSplitAtItsReflexCorner) {
   // An arrowhead: corner 3 (0.3, 0.3) is reflex, so only the diagonal 1-3 stays inside.
   const LoadedMesh loaded =
-      loadMesh(write("arrow.obj", "v 0 0 0\nv 1 0 0\nv 0.3 0.3 0\nv 0 1 0\nf 1 2 3 4\n"));
+      readMeshFile(write("arrow.obj", "v 0 0 0\nv 1 0 0\nv 0.3 0.3 0\nv 0 1 0\nf 1 2 3 4\n"));
   ASSERT_EQ(loaded.mesh.triangleCount(), 2);
   EXPECT_EQ(loaded.report.polygons_triangulated, 1);
   double area = 0.0;
@@ -530,7 +535,7 @@ TEST_F(MeshLoadingFileTest, ObjOverTheVertexLimitIsCountedNotStored) {
   options.max_triangles = 10;
   expectInputError(write("cloud.obj", obj), "too many vertices: 1000 (limit 30,", options);
   options.max_triangles = 334;  // 1002 vertices allowed
-  EXPECT_EQ(loadMesh(write("cloud.obj", obj), options).mesh.triangleCount(), 1);
+  EXPECT_EQ(readMeshFile(write("cloud.obj", obj), options).mesh.triangleCount(), 1);
 }
 
 // OFF counts are checked against the limits before any data line is read.

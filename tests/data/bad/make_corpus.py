@@ -218,13 +218,7 @@ elf[0:16] = b"\x7fELF\x02\x01\x01" + bytes(9)
 struct.pack_into("<I", elf, 80, 64)
 write("stl_executable_renamed.stl", bytes(elf))
 write("stl_count_too_low.stl", box[:80] + struct.pack("<I", 10) + box[84:])
-write("ascii_stl_truncated.stl",
-      "solid cut\nfacet normal 0 0 1\n outer loop\n  vertex 0 0 0\n  vertex 1 0 0\n"
-      "  vertex 0 1 0\n endloop\nendfacet\nfacet normal 0 0 1\n outer loop\n  vertex 0 0 1\n"
-      "  vertex 1 0")
-
-# --- files that load and run, with warnings (exit 0) ------------------------------------------
-
+# Flat and nearly flat: no volume for the model, nor for a grasp around it.
 write("single_triangle.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n")
 grid = 6
 vs = [(i, j, 0) for j in range(grid) for i in range(grid)]
@@ -234,6 +228,16 @@ for j in range(grid - 1):
         a = j * grid + i
         fs += [(a, a + 1, a + grid + 1), (a, a + grid + 1, a + grid)]
 write("flat_grid.obj", obj(vs, fs))
+# A closed 1 x 1 x 1e-5 box: thicker than the weld distance (1.4e-7), thinner than 1e-4 of its
+# diagonal.
+write("near_flat_slab.obj", obj([(x, y, 1e-5 * z) for x, y, z in CUBE_V], CUBE_F))
+write("ascii_stl_truncated.stl",
+      "solid cut\nfacet normal 0 0 1\n outer loop\n  vertex 0 0 0\n  vertex 1 0 0\n"
+      "  vertex 0 1 0\n endloop\nendfacet\nfacet normal 0 0 1\n outer loop\n  vertex 0 0 1\n"
+      "  vertex 1 0")
+
+# --- files that load and run, with warnings (exit 0) ------------------------------------------
+
 v, f = cube(scale=1e30)
 write("coordinates_1e30.obj", obj(v, f))
 v, f = cube(scale=1e-30)
