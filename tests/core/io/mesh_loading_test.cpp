@@ -17,20 +17,15 @@
 
 #include "core/mesh/mesh_repair.h"
 #include "core/util/errors.h"
+#include "tests/core/io/mesh_file_fixture.h"
 
 namespace dk {
 namespace {
 
 namespace fs = std::filesystem;
-
-std::string dataPath(const std::string& name) {
-  return std::string(DKGRASP_TEST_DATA) + "/" + name;
-}
-
-std::string readBytes(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  return std::string(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
-}
+using test::dataPath;
+using test::MeshLoadingFileTest;
+using test::readBytes;
 
 Eigen::AlignedBox3d boundingBox(const TriangleMesh& mesh) {
   Eigen::AlignedBox3d box;
@@ -176,14 +171,16 @@ TEST(MeshLoadingTest, ReadMeshFileMergesOnlyIdenticalStlCorners) {
 
 TEST(MeshLoadingTest, ReadMeshFileLeavesUnusedAndDegenerateElements) {
   const std::string path = ::testing::TempDir() + "/dkgrasp_read_raw.off";
-  std::ofstream(path) << "OFF\n5 2 0\n0 0 0\n1 0 0\n0 1 0\n9 9 9\n2 0 0\n3 0 1 2\n3 0 1 4\n";
+  // A tetrahedron, an unused vertex (9 9 9) and a face on three collinear points.
+  std::ofstream(path) << "OFF\n6 5 0\n0 0 0\n1 0 0\n0 1 0\n9 9 9\n2 0 0\n0 0 1\n"
+                         "3 0 2 1\n3 0 1 5\n3 0 5 2\n3 1 2 5\n3 0 1 4\n";
   const LoadedMesh raw = readMeshFile(path);
   const LoadedMesh loaded = loadMesh(path);
   fs::remove(path);
-  EXPECT_EQ(raw.mesh.vertexCount(), 5);
-  EXPECT_EQ(raw.mesh.triangleCount(), 2);
-  EXPECT_EQ(loaded.mesh.vertexCount(), 3);
-  EXPECT_EQ(loaded.mesh.triangleCount(), 1);
+  EXPECT_EQ(raw.mesh.vertexCount(), 6);
+  EXPECT_EQ(raw.mesh.triangleCount(), 5);
+  EXPECT_EQ(loaded.mesh.vertexCount(), 4);
+  EXPECT_EQ(loaded.mesh.triangleCount(), 4);
   EXPECT_EQ(loaded.report.degenerate_faces_dropped, 1);
 }
 
@@ -233,65 +230,6 @@ TEST(MeshLoadingTest, HonoursMaxTrianglesAtTheLimit) {
 
 // ---------------------------------------------------------------------------------------------
 // Small files written at test time: edge cases and every kind of bad input.
-
-class MeshLoadingFileTest : public ::testing::Test {
- protected:
-  void SetUp() override {
-    const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
-    dir_ = fs::path(::testing::TempDir()) /
-           ("dkgrasp_loading_" + std::to_string(::getpid()) + "_" + info->name());
-    fs::remove_all(dir_);
-    fs::create_directories(dir_);
-  }
-  void TearDown() override {
-    std::error_code ignored;
-    fs::permissions(dir_, fs::perms::owner_all, fs::perm_options::add, ignored);
-    for (const auto& entry : fs::directory_iterator(dir_, ignored)) {
-      fs::permissions(entry.path(), fs::perms::owner_all, fs::perm_options::add, ignored);
-    }
-    fs::remove_all(dir_, ignored);
-  }
-
-  std::string write(const std::string& name, const std::string& bytes) const {
-    const std::string path = (dir_ / name).string();
-    std::ofstream(path, std::ios::binary) << bytes;
-    return path;
-  }
-
-  // Binary STL of the test box with `count` written in its header and `facets` facets kept.
-  std::string writeStl(const std::string& name, std::uint32_t count, int facets,
-                       const std::string& header = "") const {
-    std::string bytes = readBytes(dataPath("box_25mm.stl"));
-    bytes.resize(84 + 50 * static_cast<std::size_t>(facets));
-    if (!header.empty())
-      std::memcpy(bytes.data(), header.data(), std::min<std::size_t>(80, header.size()));
-    std::memcpy(bytes.data() + 80, &count, sizeof count);
-    return write(name, bytes);
-  }
-
-  // Asserts that loading fails with InputError naming the file, in one line that starts in
-  // lower case (or with an acronym such as "NaN" or "OFF"), mentioning `expected`.
-  void expectInputError(const std::string& path, const std::string& expected,
-                        const LoadOptions& options = {}) const {
-    try {
-      loadMesh(path, options);
-      ADD_FAILURE() << path << ": loaded, expected an error containing \"" << expected << "\"";
-    } catch (const InputError& e) {
-      EXPECT_EQ(e.file(), path);
-      EXPECT_EQ(std::string(e.what()), path + ": " + e.problem());
-      const std::string& problem = e.problem();
-      ASSERT_FALSE(problem.empty());
-      EXPECT_EQ(problem.find('\n'), std::string::npos) << problem;
-      const std::string word = problem.substr(0, problem.find(' '));
-      const auto upper = std::count_if(word.begin(), word.end(),
-                                       [](unsigned char c) { return std::isupper(c) != 0; });
-      EXPECT_TRUE(!std::isupper(static_cast<unsigned char>(problem[0])) || upper >= 2) << problem;
-      EXPECT_NE(problem.find(expected), std::string::npos) << problem;
-    }
-  }
-
-  fs::path dir_;
-};
 
 const char* const kTetrahedronObj =
     "v 0 0 0\nv 1 0 0\nv 0 1 0\nv 0 0 1\nf 1 3 2\nf 1 2 4\nf 1 4 3\nf 2 3 4\n";
@@ -380,16 +318,6 @@ TEST_F(MeshLoadingFileTest, BinaryStlWithSolidHeaderAndTrueCountIsBinary) {
   EXPECT_EQ(loaded.mesh.triangleCount(), 12);
 }
 
-TEST_F(MeshLoadingFileTest, BinaryStlWithPaddingAfterTheLastTriangle) {
-  // The header says 10: trust it, ignore the two facets after them, and say so.
-  const LoadedMesh loaded = loadMesh(writeStl("padded.stl", 10, 12));
-  EXPECT_EQ(loaded.report.file_faces, 10);
-  EXPECT_EQ(loaded.mesh.triangleCount(), 10);
-  ASSERT_EQ(loaded.report.warnings.size(), 1u);
-  EXPECT_EQ(loaded.report.warnings[0],
-            "binary STL has 100 bytes after its last triangle (ignored)");
-}
-
 TEST_F(MeshLoadingFileTest, BinaryStlWithoutTriangles) {
   expectInputError(writeStl("none.stl", 0, 0), "no triangles");
 }
@@ -417,9 +345,10 @@ TEST_F(MeshLoadingFileTest, InfCoordinate) {
 }
 
 TEST_F(MeshLoadingFileTest, NanInAnUnusedVertexIsOnlyAWarning) {
-  const LoadedMesh loaded =
-      loadMesh(write("unused.off", "OFF\n4 1 0\n0 0 0\n1 0 0\nnan 0 0\n0 1 0\n3 0 1 3\n"));
-  EXPECT_EQ(loaded.mesh.vertexCount(), 3);
+  const LoadedMesh loaded = loadMesh(write("unused.off",
+                                           "OFF\n5 4 0\n0 0 0\n1 0 0\nnan 0 0\n0 1 0\n0 0 1\n"
+                                           "3 0 3 1\n3 0 1 4\n3 0 4 3\n3 1 3 4\n"));
+  EXPECT_EQ(loaded.mesh.vertexCount(), 4);
   EXPECT_EQ(loaded.report.unused_vertices_removed, 1);
   ASSERT_EQ(loaded.report.warnings.size(), 1u);
   EXPECT_NE(loaded.report.warnings[0].find("NaN or Inf"), std::string::npos);
@@ -477,11 +406,12 @@ TEST_F(MeshLoadingFileTest, OffWithCountsOnTheKeywordLineAndColours) {
 }
 
 TEST_F(MeshLoadingFileTest, OffKeepsUnusedVerticesUntilCleaning) {
-  const LoadedMesh loaded =
-      loadMesh(write("unused.off", "OFF\n4 1 0\n0 0 0\n1 0 0\n5 5 5\n0 1 0\n3 0 1 3\n"));
-  EXPECT_EQ(loaded.report.file_vertices, 4);
+  const LoadedMesh loaded = loadMesh(write("unused.off",
+                                           "OFF\n5 4 0\n0 0 0\n1 0 0\n5 5 5\n0 1 0\n0 0 1\n"
+                                           "3 0 3 1\n3 0 1 4\n3 0 4 3\n3 1 3 4\n"));
+  EXPECT_EQ(loaded.report.file_vertices, 5);
   EXPECT_EQ(loaded.report.unused_vertices_removed, 1);
-  EXPECT_EQ(loaded.mesh.vertexCount(), 3);
+  EXPECT_EQ(loaded.mesh.vertexCount(), 4);
 }
 
 TEST_F(MeshLoadingFileTest, OffHeaderClaimsMoreFacesThanTheFileHolds) {
@@ -519,7 +449,8 @@ TEST_F(MeshLoadingFileTest, ObjCornerFormsNegativeIndicesCrlfAndBom) {
 }
 
 TEST_F(MeshLoadingFileTest, ObjForwardReferencesAreResolvedAtTheEnd) {
-  const LoadedMesh loaded = loadMesh(write("forward.obj", "f 1 2 3\nv 0 0 0\nv 1 0 0\nv 0 1 0\n"));
+  const LoadedMesh loaded =
+      readMeshFile(write("forward.obj", "f 1 2 3\nv 0 0 0\nv 1 0 0\nv 0 1 0\n"));
   EXPECT_EQ(loaded.mesh.triangleCount(), 1);
 }
 
@@ -550,7 +481,7 @@ TEST_F(MeshLoadingFileTest, ObjUnknownStatementsAreAWarning) {
 TEST_F(MeshLoadingFileTest, ObjConcaveQuadIsSplitAtItsReflexCorner) {
   // An arrowhead: corner 3 (0.3, 0.3) is reflex, so only the diagonal 1-3 stays inside.
   const LoadedMesh loaded =
-      loadMesh(write("arrow.obj", "v 0 0 0\nv 1 0 0\nv 0.3 0.3 0\nv 0 1 0\nf 1 2 3 4\n"));
+      readMeshFile(write("arrow.obj", "v 0 0 0\nv 1 0 0\nv 0.3 0.3 0\nv 0 1 0\nf 1 2 3 4\n"));
   ASSERT_EQ(loaded.mesh.triangleCount(), 2);
   EXPECT_EQ(loaded.report.polygons_triangulated, 1);
   double area = 0.0;
@@ -604,7 +535,7 @@ TEST_F(MeshLoadingFileTest, ObjOverTheVertexLimitIsCountedNotStored) {
   options.max_triangles = 10;
   expectInputError(write("cloud.obj", obj), "too many vertices: 1000 (limit 30,", options);
   options.max_triangles = 334;  // 1002 vertices allowed
-  EXPECT_EQ(loadMesh(write("cloud.obj", obj), options).mesh.triangleCount(), 1);
+  EXPECT_EQ(readMeshFile(write("cloud.obj", obj), options).mesh.triangleCount(), 1);
 }
 
 // OFF counts are checked against the limits before any data line is read.
@@ -625,7 +556,9 @@ TEST_F(MeshLoadingFileTest, OffLinesAfterTheLastFaceAreIgnored) {
 
 // An ASCII STL's facets are counted before assimp parses (and holds) them. A "vertex" keyword
 // is placed across the counter's 1 MiB read boundary: the count must still be exact.
-TEST_F(MeshLoadingFileTest, AsciiStlOverTheTriangleLimitIsRefusedBeforeParsing) {
+// Facets beyond the limit are counted, not stored; the file is read in chunks, and a word may
+// straddle two.
+TEST_F(MeshLoadingFileTest, AsciiStlOverTheTriangleLimitIsCountedNotStored) {
   constexpr std::size_t kBoundary = std::size_t{1} << 20;
   constexpr int kFacets = 12000;
   std::string stl = "solid strip\n";
@@ -647,7 +580,10 @@ TEST_F(MeshLoadingFileTest, AsciiStlOverTheTriangleLimitIsRefusedBeforeParsing) 
   const std::string path = write("strip.stl", stl);
   expectInputError(path, "too many triangles: 12000 (limit 11999)", options);
   options.max_triangles = kFacets;
-  EXPECT_EQ(readMeshFile(path, options).mesh.triangleCount(), kFacets);
+  const LoadedMesh loaded = readMeshFile(path, options);
+  EXPECT_EQ(loaded.mesh.triangleCount(), kFacets);
+  EXPECT_EQ(boundingBox(loaded.mesh).max(), Eigen::Vector3d(kFacets, 1, 0));
+  EXPECT_EQ(loaded.mesh.vertexCount(), 2 * kFacets + 1);  // corners shared along the strip
 }
 
 TEST_F(MeshLoadingFileTest, ObjExtentOutOfRange) {
