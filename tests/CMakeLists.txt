@@ -59,7 +59,7 @@ dkgrasp_add_tests(render/image LIBS dkgrasp_render_image render_test_support)
 dkgrasp_add_tests(render/gl LIBS dkgrasp_render_gl render_test_support)
 
 dkgrasp_add_test_support(app dkgrasp_core)
-dkgrasp_add_tests(app/pipeline LIBS dkgrasp_pipeline dkgrasp_files app_test_support
+dkgrasp_add_tests(app/pipeline LIBS dkgrasp_pipeline dkgrasp_files app_test_support core_test_support
                                     OpenMP::OpenMP_CXX)
 dkgrasp_add_tests(app/figures LIBS dkgrasp_figures app_test_support)
 dkgrasp_add_tests(app/report LIBS dkgrasp_report app_test_support)

@@ -19,6 +19,7 @@ set(dkgrasp_slow_tests
   "^RealMeshFit\\.DinoLegsAreReachedAtLevelFiveAndItsErrorFallsWithTheLevel$"
   "^RealMeshFit\\.ThinProtrusionsAreReachedThroughTheAreaCorrectedChart$"
   "^RealMeshFit\\.ErrorFallsAsTheLevelRises$"
+  "^Meshes/SurfaceRho\\."
 )
 # `RUN_SERIAL`: tests that time themselves, fill memory or drive a browser, so that under
 # `ctest -j` they do not run beside another test.

@@ -2,11 +2,36 @@
 
 #include <iostream>
 #include <memory>
+#include <string>
+#include <utility>
+#include <vector>
 
 #include "app/files/analysis_files.h"
 #include "app/files/output_files.h"
 
 namespace dk {
+
+namespace {
+
+// A flag that takes one of `names` (any case) and sets the enum they map to; anything else is
+// "must be one of NAME, NAME; got 'X'".
+template <typename Enum>
+CLI::Validator oneOf(const std::vector<std::pair<std::string, Enum>>& names) {
+  std::string list;
+  for (const auto& [name, value] : names) list += (list.empty() ? "" : ", ") + name;
+  return CLI::Validator(
+      [names, list](std::string& text) {
+        for (const auto& [name, value] : names)
+          if (CLI::detail::to_lower(text) == name) {
+            text = std::to_string(static_cast<int>(value));
+            return std::string();
+          }
+        return "must be one of " + list + "; got '" + text + "'";
+      },
+      list);
+}
+
+}  // namespace
 
 void addAnalysisFlags(CommandLine& cli, CLI::App* command, AnalysisOptions& o) {
   cli.option(command, "model.level", "--level", o.model.level,
@@ -38,6 +63,20 @@ void addAnalysisFlags(CommandLine& cli, CLI::App* command, AnalysisOptions& o) {
                     "chi = signed maximum of CC2/CC3 instead of the largest magnitude");
   command->add_flag("--lambda-exp", g.quality.lambda_exponential,
                     "F_lambda = exp(-lambda^2) instead of 1 - lambda^2");
+  ContactOptions& contact = g.contact;
+  cli.option(command, "grasp.contact.rho", "--rho", contact.rho,
+             "safety distance: wavefronts (the paper's, the default) or surface (on S)")
+      ->transform(oneOf<RhoSource>(
+          {{"wavefronts", RhoSource::kWaveFronts}, {"surface", RhoSource::kSurface}}));
+  cli.option(command, "grasp.contact.rho_angle_degrees", "--rho-angle", contact.rho_angle_degrees,
+             "surface rho: the normal cone's half-angle in degrees (default: atan mu)");
+  cli.option(command, "grasp.contact.rho_max", "--rho-max", contact.rho_max,
+             "surface rho is capped here (unit frame)")
+      ->capture_default_str();
+  cli.option(command, "grasp.contact.normals", "--contact-normals", contact.normals,
+             "normals of tau and alpha: model (TR's, the default) or surface (S's)")
+      ->transform(oneOf<ContactNormals>(
+          {{"model", ContactNormals::kModel}, {"surface", ContactNormals::kSurface}}));
   cli.option(command, "grasp.search.top_k", "--top", g.search.top_k,
              "strategy 1: the global top K pairs")
       ->capture_default_str();

@@ -35,9 +35,12 @@ PanelView contactSafetyView(const Analysis& a, const ObjectDisplay& d, const Gra
   view.camera.lookAlong(-normal, imageUpFor(normal, d.axes));
   const int jmax = a.grasps.safety.complete_order[static_cast<size_t>(node)];
   const double rho = a.grasps.safety.rho[static_cast<size_t>(node)];
+  const bool surface = a.grasps.surface.computed;
+  const double rho_surface = surface ? a.grasps.surface.rho[static_cast<size_t>(node)] : 0.0;
   view.caption = std::string(node == g.p ? "P" : "Q") + " (node " + std::to_string(node) + ", " +
                  kernelName(label) + "): j_max = " + std::to_string(jmax) +
-                 ", \u03c1 = " + fixedText(rho, 3);
+                 ", \u03c1_wf = " + fixedText(rho, 3) +
+                 (surface ? ", \u03c1_s = " + fixedText(rho_surface, 3) : std::string());
   return view;
 }
 
@@ -88,10 +91,17 @@ Panel safetyWavefrontsPanel(const Analysis& a, const ObjectDisplay& d) {
                   {incompleteColor(), "first incomplete"},
                   {breakColor(), "its nodes of another label"},
                   {contactColor(), "contact"}};
+  const bool surface = a.grasps.surface.computed;
   panel.notes.push_back(
-      "best grasp: WF_j complete when all its nodes carry the contact's "
-      "kernel; \u03c1 = distance to WF_jmax (unit), \u03c1(P,Q) = " +
-      fixedText(g.quality.features.rho, 3) + " = " +
+      "best grasp: WF_j complete when all its nodes carry the contact's kernel; \u03c1_wf = "
+      "distance to WF_jmax (unit frame)" +
+      (surface ? "; \u03c1_s = radius on S within which its normal stays in " +
+                     fixedText(a.grasps.surface.cone_degrees, 1) + "\u00b0 of the kernel's"
+               : std::string()));
+  panel.notes.push_back(
+      "F reads \u03c1_" +
+      std::string(a.grasp_options.contact.rho == RhoSource::kSurface ? "s" : "wf") +
+      ": \u03c1(P,Q) = " + fixedText(g.quality.features.rho, 3) + " = " +
       significantText(a.normalization.lengthToInput(g.quality.features.rho)) + " input units");
   return panel;
 }

@@ -117,7 +117,12 @@ json parametersToJson(const Analysis& a) {
           {"max_opening", input_length(g.search.max_width)},
           {"finger_width", g.gripper.width * to_input},
           {"finger_depth", g.gripper.depth * to_input},
-          {"contact_normals", "tr-node"},
+          {"rho", rhoSourceName(g.contact.rho)},
+          {"rho_angle_degrees", rhoConeDegrees(g)},
+          {"rho_max", g.contact.rho_max},
+          {"contact_normals", contactNormalsName(g.contact.normals)},
+          {"contact_normal_disc",
+           a.grasps.surface.computed ? json(a.grasps.surface.disc_radius) : json(nullptr)},
           {"kernel_normal_for_angles", "normal_refined"},
           {"epsilon", epsilonParametersJson(a)},
           {"units", "input for positions and widths; unit frame for lambda and rho"}};
@@ -158,11 +163,28 @@ json kernelsJson(const Analysis& a) {
   return list;
 }
 
+// The features F did not read: both ρ and the facing angle α with both contact normals.
+void addBothChoices(const Analysis& a, const Grasp& g, json& features) {
+  const GraspSynthesis& s = a.grasps;
+  const auto least = [&](const std::vector<double>& rho) {
+    return std::min(rho[static_cast<size_t>(g.p)], rho[static_cast<size_t>(g.q)]);
+  };
+  features["rho_wavefronts"] = least(s.safety.rho);
+  features["rho_surface"] = s.surface.computed ? json(least(s.surface.rho)) : json(nullptr);
+  const Eigen::Vector3d p = s.field.positions.row(g.p), q = s.field.positions.row(g.q);
+  const auto alpha = [&](const Points& n) {
+    return facingAngle(p, q, n.row(g.p).transpose(), n.row(g.q).transpose());
+  };
+  features["alpha_model"] = alpha(a.model.normals);
+  features["alpha_surface"] = s.surface.computed ? json(alpha(s.surface.normals)) : json(nullptr);
+}
+
 json graspJson(const Analysis& a, const Grasp& g, int rank) {
   const GraspField& f = a.grasps.field;
   const Eigen::Vector3d p = f.positions.row(g.p), q = f.positions.row(g.q);
   const auto epsilon = a.epsilon.find({g.p, g.q});
   json quality = pairQualityToJson(g.quality);
+  addBothChoices(a, g, quality["features"]);
   return {{"rank", rank},
           {"quality", g.quality.quality},
           {"epsilon", epsilon != a.epsilon.end() ? number(epsilon->second) : json(nullptr)},
@@ -214,6 +236,10 @@ json perNodeJson(const Analysis& a) {
     cc[std::to_string(j + 1)] = std::move(column);
   }
   const GraspSynthesis& g = a.grasps;
+  json surface_normals = json::array();
+  if (g.surface.computed)
+    for (int i = 0; i < m.nodeCount(); ++i)
+      surface_normals.push_back(vec3Json(g.surface.normals.row(i).transpose()));
   return {{"position", position},
           {"normal", normal},
           {"fit_distance", distance},
@@ -224,7 +250,9 @@ json perNodeJson(const Analysis& a) {
           {"votes", g.snr.votes},
           {"vote", g.snr.node_vote},
           {"complete_wave_fronts", g.safety.complete_order},
-          {"safety_distance", g.safety.rho}};
+          {"safety_distance", g.safety.rho},
+          {"surface_safety_distance", g.surface.computed ? json(g.surface.rho) : json(nullptr)},
+          {"surface_normal", g.surface.computed ? surface_normals : json(nullptr)}};
 }
 
 }  // namespace

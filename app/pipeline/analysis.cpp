@@ -116,6 +116,9 @@ Analysis analyze(const AnalysisOptions& options, const StageObserver& observer) 
   a.surface_unit =
       stage("surface_index", [&] { return std::make_shared<const SurfaceQuery>(a.mesh_unit); });
   const SurfaceQuery& surface = *a.surface_unit;
+  if (readsSurface(options.grasp.contact))
+    a.patches_unit = stage("surface_patches",
+                           [&] { return std::make_shared<const SurfacePatches>(a.mesh_unit); });
 
   // The MWS model (spec §2-§5, §7).
   std::vector<TessellatedSphere> levels =
@@ -139,7 +142,14 @@ Analysis analyze(const AnalysisOptions& options, const StageObserver& observer) 
   s.safety = stage("safety", [&] {
     return computeSafetyDistances(m.sphere.neighbors, m.positions(), s.snr.node_kernel);
   });
-  s.field = stage("features", [&] { return graspField(m, s.snr, s.safety); });
+  if (a.patches_unit)
+    s.surface = stage("surface_safety", [&] {
+      return computeSurfaceContacts(surface, *a.patches_unit, m.positions(),
+                                    kernelReferenceNormals(m, s.snr), contactCandidates(m, s.snr),
+                                    rhoConeDegrees(g), g.contact.rho_max,
+                                    g.contact.normal_disc_spacings * m.fit.quality.spacing_mean);
+    });
+  s.field = stage("features", [&] { return graspField(m, s.snr, s.safety, s.surface, g.contact); });
   const GripperClearance clearance(surface, g.gripper);
   s.search = stage("search", [&] {
     return searchGrasps(s.field, g.quality, g.search, gripperFilter(clearance, g.gripper, s.field));

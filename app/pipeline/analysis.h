@@ -45,6 +45,9 @@ struct Analysis {
   /// Closest-point and ray queries on mesh_unit (its BVH), built once and shared by every
   /// stage that asks S (the fit, the gripper check, ε, `score`, `eval`).
   std::shared_ptr<const SurfaceQuery> surface_unit;
+  /// S's patches (unit frame), built only when F reads S at the contacts (readsSurface): the
+  /// surface safety distance and the contact normals.
+  std::shared_ptr<const SurfacePatches> patches_unit;
   MwsModel model;                     ///< TR
   GraspOptions grasp_options;         ///< as used: lengths in the unit frame
   GraspSynthesis grasps;              ///< kernels, safety distances, ranked pairs

@@ -1,5 +1,6 @@
 #include "core/grasp/grasp_synthesis.h"
 
+#include <numbers>
 #include <string>
 
 #include "core/util/errors.h"
@@ -30,14 +31,39 @@ void validate(const GraspOptions& o) {
   if (!(o.search.max_width > 0.0)) throw OptionError("grasp.search.max_width", "must be positive");
   requireRange(o.gripper.width, 0.0, 10.0, "grasp.gripper.width");
   requireRange(o.gripper.depth, 0.0, 10.0, "grasp.gripper.depth");
+  validate(o.contact);
+}
+
+std::vector<char> contactCandidates(const MwsModel& model,
+                                    const SimplifiedNormalRepresentation& snr) {
+  std::vector<char> candidate(static_cast<size_t>(model.nodeCount()), 1);
+  for (size_t i = 0; i < candidate.size(); ++i)
+    if (model.fit.bridging[i] || snr.node_kernel[i] < 0) candidate[i] = 0;
+  return candidate;
+}
+
+Points kernelReferenceNormals(const MwsModel& model, const SimplifiedNormalRepresentation& snr) {
+  Points reference = model.normals;
+  for (int i = 0; i < model.nodeCount(); ++i) {
+    const int k = snr.node_kernel[static_cast<size_t>(i)];
+    if (k >= 0) reference.row(i) = snr.kernels[static_cast<size_t>(k)].normal_refined.transpose();
+  }
+  return reference;
+}
+
+double rhoConeDegrees(const GraspOptions& o) {
+  return o.contact.rho_angle_degrees >= 0.0
+             ? o.contact.rho_angle_degrees
+             : frictionHalfAngle(o.quality) * 180.0 / std::numbers::pi;
 }
 
 GraspField graspField(const MwsModel& model, const SimplifiedNormalRepresentation& snr,
-                      const SafetyDistances& safety) {
+                      const SafetyDistances& safety, const SurfaceContacts& surface,
+                      const ContactOptions& contact) {
   const int n = model.nodeCount();
   GraspField f;
   f.positions = model.positions();
-  f.normals = model.normals;
+  f.normals = contact.normals == ContactNormals::kSurface ? surface.normals : model.normals;
   f.kernel = snr.node_kernel;
   f.cc2.resize(n);
   f.cc3.resize(n);
@@ -45,10 +71,8 @@ GraspField graspField(const MwsModel& model, const SimplifiedNormalRepresentatio
     f.cc2[i] = model.cone_curvature(i, 1);
     f.cc3[i] = model.cone_curvature(i, 2);
   }
-  f.rho = safety.rho;
-  f.eligible.assign(n, 1);
-  for (int i = 0; i < n; ++i)
-    if (model.fit.bridging[i] || f.kernel[i] < 0) f.eligible[i] = 0;
+  f.rho = contact.rho == RhoSource::kSurface ? surface.rho : safety.rho;
+  f.eligible = contactCandidates(model, snr);
   return f;
 }
 

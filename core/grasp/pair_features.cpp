@@ -23,6 +23,14 @@ double chiOf(const GraspField& f, int p, int q, bool literal) {
 
 double frictionHalfAngle(const QualityOptions& o) { return std::atan(o.mu); }
 
+double facingAngle(const Eigen::Vector3d& p, const Eigen::Vector3d& q, const Eigen::Vector3d& n_p,
+                   const Eigen::Vector3d& n_q) {
+  const Eigen::Vector3d pq = q - p;
+  const double width = pq.norm();
+  const Eigen::Vector3d d = width > 0 ? Eigen::Vector3d(pq / width) : Eigen::Vector3d::Zero();
+  return std::max(safeAcos(-n_p.dot(d)), safeAcos(n_q.dot(d)));
+}
+
 PairQuality evaluatePair(const GraspField& f, int p, int q, const QualityOptions& o) {
   PairQuality r;
   const Eigen::Vector3d P = f.positions.row(p), Q = f.positions.row(q);
@@ -33,8 +41,7 @@ PairQuality evaluatePair(const GraspField& f, int p, int q, const QualityOptions
   const double theta = frictionHalfAngle(o);
 
   PairFeatures& x = r.features;
-  const double alpha_p = safeAcos(-np.dot(d)), alpha_q = safeAcos(nq.dot(d));
-  x.alpha = std::max(alpha_p, alpha_q);
+  x.alpha = facingAngle(P, Q, np, nq);
   const double beta = safeAcos(-np.dot(nq));  // oriented: equal normals give β = π
   x.tau = (o.strict_antipodal ? x.alpha <= theta : beta <= 2.0 * theta) && width > 0 ? 1.0 : 0.0;
   x.sigma = f.kernel[p] >= 0 && f.kernel[q] >= 0 && f.kernel[p] != f.kernel[q] ? 1.0 : 0.0;

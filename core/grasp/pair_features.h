@@ -53,6 +53,10 @@ PairQuality evaluatePair(const GraspField& field, int p, int q, const QualityOpt
 /// The per-node factor bound B(P) = Fχ-bound(P) · Fρ(P), with F(P, Q) <= min(B(P), B(Q)).
 double nodeQualityBound(const GraspField& field, int p, const QualityOptions& options);
 
+/// α of spec §8 (iii): max(arccos(-n_p·d), arccos(n_q·d)) with d the unit direction P -> Q.
+double facingAngle(const Eigen::Vector3d& p, const Eigen::Vector3d& q, const Eigen::Vector3d& n_p,
+                   const Eigen::Vector3d& n_q);
+
 /// θ = atan μ, the friction cone's half-angle.
 double frictionHalfAngle(const QualityOptions& options);
 

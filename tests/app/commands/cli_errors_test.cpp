@@ -100,6 +100,19 @@ TEST_F(CliErrorsTest, NegativeTop) {
   expectUsageError({"analyze", kBox, "-o", dir_.string(), "--top", "-5"}, "--top");
 }
 
+TEST_F(CliErrorsTest, UnknownRhoSource) {
+  expectUsageError({"analyze", kBox, "-o", dir_.string(), "--rho", "bogus"},
+                   "--rho: must be one of wavefronts, surface; got 'bogus'");
+  expectUsageError({"analyze", kBox, "-o", dir_.string(), "--contact-normals", "tr"},
+                   "--contact-normals");
+}
+
+TEST_F(CliErrorsTest, RhoAngleAndCapOutOfRange) {
+  expectUsageError({"analyze", kBox, "-o", dir_.string(), "--rho-angle", "95"}, "--rho-angle");
+  expectUsageError({"analyze", kBox, "-o", dir_.string(), "--rho-angle", "0"}, "--rho-angle");
+  expectUsageError({"analyze", kBox, "-o", dir_.string(), "--rho-max", "0"}, "--rho-max");
+}
+
 TEST_F(CliErrorsTest, ZeroMaxTriangles) {
   expectUsageError({"analyze", kBox, "-o", dir_.string(), "--max-triangles", "0"},
                    "--max-triangles");

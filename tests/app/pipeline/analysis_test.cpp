@@ -102,7 +102,9 @@ TEST(RealMeshFit, DinoLegsAreReachedAtLevelFour) {
     EXPECT_EQ(c["method"], methods[k]);
     const bool kept = c["method"] == model["fit_method"];
     c.erase("method");
-    if (kept) EXPECT_EQ(c.dump(), model["fit"].dump());
+    if (kept) {
+      EXPECT_EQ(c.dump(), model["fit"].dump());
+    }
   }
   EXPECT_GT(model["fit_candidates"][0]["folded_nodes"].get<int>() +
                 model["fit_candidates"][0]["bridging_nodes"].get<int>(),
@@ -314,6 +316,46 @@ TEST(Analysis, SameJsonOnOneAndOnTwoThreads) {
   for (const char* mesh : {"ycb_006_mustard_bottle.obj", "bunny_npm.obj"})
     EXPECT_EQ(json(mesh, 1), json(mesh, 2)) << mesh;
   omp_set_num_threads(1);
+}
+
+// --rho surface and --contact-normals surface: the parameters name them, each grasp reports the
+// values F read beside those it did not, and the sweep over S gives the same bits on one
+// thread as on two. With the paper's choices (the default) S is not swept at all.
+TEST(Analysis, SurfaceChoicesAreNamedReportedAndThreadIndependent) {
+  GraspOptions surface;
+  surface.contact.rho = RhoSource::kSurface;
+  surface.contact.normals = ContactNormals::kSurface;
+  auto json = [&](int threads, const GraspOptions& grasp) {
+    omp_set_num_threads(threads);
+    nlohmann::json j = analysisToJson(run("duck.obj", 3, grasp), true);
+    j.erase("timings_ms");
+    j["search"].erase("ms");
+    return j;
+  };
+  const nlohmann::json one = json(1, surface), two = json(2, surface);
+  omp_set_num_threads(1);
+  EXPECT_EQ(one.dump(), two.dump());
+  EXPECT_EQ(one["parameters"]["rho"], "surface");
+  EXPECT_EQ(one["parameters"]["contact_normals"], "surface");
+  ASSERT_FALSE(one["grasps"].empty());
+  const nlohmann::json& f = one["grasps"][0]["features"];
+  EXPECT_EQ(f["rho"], f["rho_surface"]);
+  EXPECT_EQ(f["alpha"], f["alpha_surface"]);
+  EXPECT_TRUE(f["rho_wavefronts"].is_number());
+  EXPECT_TRUE(f["alpha_model"].is_number());
+  EXPECT_GT(f["rho_surface"].get<double>(), 0.0);
+
+  const nlohmann::json paper = json(1, GraspOptions{});
+  EXPECT_EQ(paper["parameters"]["rho"], "wavefronts");
+  EXPECT_EQ(paper["parameters"]["contact_normals"], "model");
+  const nlohmann::json& g = paper["grasps"][0]["features"];
+  EXPECT_EQ(g["rho"], g["rho_wavefronts"]);
+  EXPECT_EQ(g["alpha"], g["alpha_model"]);
+  EXPECT_TRUE(g["rho_surface"].is_null());
+  EXPECT_TRUE(paper["per_node"]["surface_safety_distance"].is_null());
+  const Analysis unswept = run("duck.obj", 3);
+  EXPECT_EQ(unswept.timings_ms.count("surface_safety"), 0u);
+  EXPECT_FALSE(unswept.patches_unit);
 }
 
 TEST(Analysis, MaxOpeningRejectsWiderPairs) {

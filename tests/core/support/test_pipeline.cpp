@@ -8,8 +8,8 @@
 
 namespace dk::test {
 
-// The stages of app/pipeline/analysis.cpp without the spherical fallback (MeshTopology{} is
-// not of genus 0), the gripper check or ε.
+// The stages of app/pipeline/analysis.cpp (default options) without the spherical fallback
+// (MeshTopology{} is not of genus 0), the gripper check or ε.
 TestObject analyzeMesh(const TriangleMesh& mesh_input, int level) {
   const GraspOptions options;
   TestObject t;
@@ -26,7 +26,14 @@ TestObject analyzeMesh(const TriangleMesh& mesh_input, int level) {
   GraspSynthesis& g = t.grasps;
   g.snr = computeDirectionKernels(m.sphere, m.normals, options.kernels);
   g.safety = computeSafetyDistances(m.sphere.neighbors, m.positions(), g.snr.node_kernel);
-  g.field = graspField(m, g.snr, g.safety);
+  if (readsSurface(options.contact)) {
+    const SurfacePatches patches(t.mesh_unit);
+    g.surface = computeSurfaceContacts(
+        *t.surface, patches, m.positions(), kernelReferenceNormals(m, g.snr),
+        contactCandidates(m, g.snr), rhoConeDegrees(options), options.contact.rho_max,
+        options.contact.normal_disc_spacings * m.fit.quality.spacing_mean);
+  }
+  g.field = graspField(m, g.snr, g.safety, g.surface, options.contact);
   g.search = searchGrasps(g.field, options.quality, options.search);
   return t;
 }
