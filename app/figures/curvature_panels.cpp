@@ -79,7 +79,7 @@ Panel safetyWavefrontsPanel(const Analysis& a, const ObjectDisplay& d) {
   const auto& top = a.grasps.search.top;
   if (top.empty()) {
     panel.views.push_back(plainObjectView(d));
-    panel.notes.emplace_back(kNoGraspNote);
+    panel.notes.push_back(noGraspNote(a));
     return panel;
   }
   const Grasp& g = top.front();

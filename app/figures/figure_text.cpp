@@ -2,9 +2,16 @@
 
 #include <filesystem>
 
+#include "app/pipeline/analysis.h"
 #include "core/util/number_text.h"
 
 namespace dk {
+
+std::string noGraspNote(const Analysis& a) {
+  const GraspOptions& g = a.grasp_options;
+  return "no grasp: " + emptyListCause(a.grasps.rejections, g.contact.rho == RhoSource::kWaveFronts,
+                                       g.gripper.width > 0);
+}
 
 namespace {
 

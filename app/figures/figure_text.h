@@ -8,8 +8,11 @@
 
 namespace dk {
 
-/// The note of a panel whose subject needs a grasp when there is none.
-inline constexpr const char* kNoGraspNote = "no grasp: no force-closure pair between two kernels";
+struct Analysis;
+
+/// The note of a panel whose subject needs a grasp when there is none: "no grasp: " and the
+/// cause the pair counts name (search.rejected_by).
+std::string noGraspNote(const Analysis& analysis);
 
 /// `s` with a leading '-' replaced by a true minus sign (U+2212).
 std::string withTrueMinus(std::string s);

@@ -77,7 +77,7 @@ Panel bestGraspPanel(const Analysis& a, const ObjectDisplay& d) {
   if (a.grasps.search.top.empty()) {
     Panel panel;
     panel.views.push_back(plainObjectView(d));
-    panel.notes.emplace_back(kNoGraspNote);
+    panel.notes.push_back(noGraspNote(a));
     panel.name = "10-best-grasp";
     panel.title = "Best grasp (Figs. 7, 13a)";
     return panel;
@@ -125,7 +125,7 @@ Panel kernelPairsPanel(const Analysis& a, const ObjectDisplay& d) {
                                    fixedText(g.quality.quality, 3)});
   }
   panel.views.push_back(std::move(view));
-  if (shown == 0) panel.notes.emplace_back(kNoGraspNote);
+  if (shown == 0) panel.notes.push_back(noGraspNote(a));
   panel.notes.push_back("strategy 2 (\u00a74.1): the best pair of each of the " +
                         std::to_string(shown) + " strongest kernel pairs (largest m(a) + m(b)); " +
                         std::to_string(pairs.size()) + " kernel pairs have a grasp");
@@ -156,7 +156,7 @@ Panel rankingPanel(const Analysis& a) {
                               kernelName(kernel[static_cast<size_t>(g.q)]),
                           significantText(a.normalization.lengthToInput(width), 4)});
   }
-  if (top.empty()) panel.notes.emplace_back(kNoGraspNote);
+  if (top.empty()) panel.notes.push_back(noGraspNote(a));
   panel.table = table;
   panel.notes.push_back("strategy 1 (\u00a74.1): " + std::to_string(top.size()) +
                         " pairs kept of " + std::to_string(a.grasps.search.pairs_total) + "; " +

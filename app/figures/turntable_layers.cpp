@@ -144,7 +144,7 @@ TurntableScene buildTurntableScene(const Analysis& a, const ObjectDisplay& d,
       case TurntableLayerKind::kGrasp: {
         names.push_back("best grasp");
         if (top.empty()) {
-          details.push_back("no grasp: no force-closure pair");
+          details.push_back(noGraspNote(a));
           break;
         }
         const GraspLayer grasp = addGraspLayer(out.scene, a, d, 1, false);

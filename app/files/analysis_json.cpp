@@ -208,11 +208,25 @@ json graspsJson(const Analysis& a, const std::vector<Grasp>& grasps) {
 
 json searchJson(const Analysis& a) {
   const SearchResult& s = a.grasps.search;
+  const PairRejections& r = a.grasps.rejections;
+  const auto pair_level = [&](long long count) {
+    return r.pair_level ? json(count) : json(nullptr);
+  };
+  const json rejected_by = {{"bridging", r.bridging},
+                            {"sigma", r.sigma},
+                            {"rho", r.rho},
+                            {"tau", pair_level(r.tau)},
+                            {"lambda", pair_level(r.lambda)},
+                            {"width", pair_level(r.width)},
+                            {"underflow", pair_level(r.underflow)},
+                            {"fingers", nullptr},
+                            {"passed", pair_level(r.passed)}};
   return {{"pairs_total", s.pairs_total},
           {"pairs_evaluated", s.pairs_evaluated},
           {"pairs_tested", s.pairs_tested},
           {"cluster_pairs", s.cluster_pairs},
           {"exhaustive", s.exhaustive},
+          {"rejected_by", rejected_by},
           {"ms", a.timings_ms.at("search")},
           {"evaluated_fraction",
            s.pairs_total > 0 ? static_cast<double>(s.pairs_evaluated) / s.pairs_total : 0.0}};

@@ -80,11 +80,10 @@ std::map<std::pair<int, int>, double> outputEpsilons(const Analysis& a) {
 }
 
 // `options` in input units: the default opening (1e300) means none was set.
-std::string emptyGraspListWarning(const GraspOptions& options) {
-  const bool gripper = options.gripper.width > 0 || options.search.max_width < 1e300;
-  return gripper ? "no force-closure pair between two kernels that the gripper "
-                   "can reach: the grasp list is empty"
-                 : "no force-closure pair between two kernels: the grasp list is empty";
+std::string emptyGraspListWarning(const GraspOptions& options, const PairRejections& rejections) {
+  return emptyListCause(rejections, options.contact.rho == RhoSource::kWaveFronts,
+                        options.gripper.width > 0) +
+         ": the grasp list is empty";
 }
 
 }  // namespace
@@ -154,7 +153,12 @@ Analysis analyze(const AnalysisOptions& options, const StageObserver& observer) 
   s.search = stage("search", [&] {
     return searchGrasps(s.field, g.quality, g.search, gripperFilter(clearance, g.gripper, s.field));
   });
-  if (s.search.top.empty()) a.warnings.push_back(emptyGraspListWarning(options.grasp));
+  // Why pairs were rejected, pair by pair only when the list is empty and the warning must
+  // name the cause: walking the pairs no bound settles costs seconds at L = 5 on a box.
+  s.rejections = stage("rejections", [&] {
+    return countPairRejections(s.field, g.quality, g.search, s.search.top.empty());
+  });
+  if (s.search.top.empty()) a.warnings.push_back(emptyGraspListWarning(g, s.rejections));
 
   // Ferrari–Canny ε of the output grasps, on S (docs/grasp-quality.md).
   a.epsilon_options = options.epsilon;

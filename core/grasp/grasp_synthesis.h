@@ -5,6 +5,7 @@
 
 #include "core/grasp/grasp_search.h"
 #include "core/grasp/gripper_clearance.h"
+#include "core/grasp/pair_rejections.h"
 #include "core/kernels/direction_kernels.h"
 #include "core/kernels/safety_distance.h"
 #include "core/kernels/surface_safety.h"
@@ -31,6 +32,7 @@ struct GraspSynthesis {
   SurfaceContacts surface;             ///< ρ_s and S's normal at every candidate node
   GraspField field;                    ///< what F reads of every node
   SearchResult search;                 ///< both strategies' ranked pairs
+  PairRejections rejections;           ///< every pair by the first check that rules it out
 };
 
 /// The nodes that may be contacts: in a kernel region and not bridging.

@@ -16,10 +16,6 @@ namespace dk {
 namespace {
 
 constexpr double kInfinity = std::numeric_limits<double>::infinity();
-// Sources within this fraction of the cap of a triangle's nearest count as ties (see
-// normalConeRadius), and a triangle keeps at most kMaxSources of them.
-constexpr double kTieBand = 1e-7;
-constexpr unsigned char kMaxSources = 8;
 
 double cross2(const Eigen::Vector2d& a, const Eigen::Vector2d& b) {
   return a.x() * b.y() - a.y() * b.x();
@@ -218,11 +214,9 @@ double SurfacePatches::normalConeRadius(const SurfacePoint& p, const Eigen::Vect
       w.done_[t] = 0;
     }
   };
-  // A triangle keeps every source that reaches it within `band` of its nearest one (up to
-  // kMaxSources), and the radius is the least over all of them: a near tie between two paths
-  // then cannot flip the answer (keeping one source per triangle made it jump by the paths'
-  // difference under a motion's rounding).
-  const double band = kTieBand * max_radius;
+  // Each triangle is swept once, from the source that reached it with the least bound. That
+  // choice is what rounding can flip (docs/safety-distance.md); keeping every source within a
+  // tie band of the least, up to 30 per triangle, was tried and measured no better.
   double best = max_radius;
   touch(t0);
   w.reached_[t0] = 0.0;
@@ -233,8 +227,8 @@ double SurfacePatches::normalConeRadius(const SurfacePoint& p, const Eigen::Vect
     w.heap_.pop_back();
     if (front.bound >= best) break;  // every triangle left is at least this far
     const int t = front.triangle;
-    if (w.done_[t] >= kMaxSources || front.bound > w.reached_[t] + band) continue;
-    ++w.done_[t];
+    if (w.done_[t]) continue;
+    w.done_[t] = 1;
     const Corner2& corner = corners_[t];
     cosines(t, c);
     const double outside[3] = {cos_angle - c[0], cos_angle - c[1], cos_angle - c[2]};
@@ -249,8 +243,8 @@ double SurfacePatches::normalConeRadius(const SurfacePoint& p, const Eigen::Vect
       }
       const int g = m.neighbour;
       touch(g);
-      if (w.done_[g] >= kMaxSources || e > w.reached_[g] + band) continue;
-      w.reached_[g] = std::min(w.reached_[g], e);
+      if (w.done_[g] || e >= w.reached_[g]) continue;
+      w.reached_[g] = e;
       w.heap_.push_back({e, g, m.rotation * front.source + m.shift});
       std::push_heap(w.heap_.begin(), w.heap_.end(), LaterFront{});
     }

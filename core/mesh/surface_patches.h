@@ -32,7 +32,7 @@ class PatchWorkspace {
   std::vector<Front> heap_;
   std::vector<double> reached_;      // per triangle: the best bound queued, valid where stamped
   std::vector<unsigned> stamp_;      // per triangle: the query that wrote reached_ and done_
-  std::vector<unsigned char> done_;  // per triangle: sources popped
+  std::vector<char> done_;           // per triangle: swept (from its best source)
   std::vector<int> open_;            // triangles to visit (smoothedNormal)
   unsigned query_ = 0;
 };
@@ -52,8 +52,10 @@ class SurfacePatches {
   /// when the normal at `p` is already outside. S's normal inside a triangle interpolates its
   /// corner normals' cosines linearly; distances are measured by unfolding triangles into one
   /// another's planes from the triangle of `p` (exact on developable parts, a lower bound where
-  /// shortest paths bend round a vertex). Deterministic, and invariant under rigid motions and
-  /// (scaled with it) uniform scaling of the mesh, `p` and `reference`.
+  /// shortest paths bend round a vertex). Deterministic. Under a rigid motion of the mesh, `p`
+  /// and `reference` it moves by up to ~0.5 %, not by rounding only: which unfolded path
+  /// reaches a triangle first is a discrete choice that rounding can flip
+  /// (docs/safety-distance.md).
   double normalConeRadius(const SurfacePoint& p, const Eigen::Vector3d& reference, double cos_angle,
                           double max_radius, PatchWorkspace& workspace) const;
 

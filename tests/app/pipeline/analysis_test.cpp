@@ -358,6 +358,26 @@ TEST(Analysis, SurfaceChoicesAreNamedReportedAndThreadIndependent) {
   EXPECT_FALSE(unswept.patches_unit);
 }
 
+// The torus's kernel regions are thin rings: with the paper's ρ no pair between two of them
+// has ρ > 0, and the warning says so (it used to blame force closure), with what to try; the
+// counts in analysis.json cover every pair.
+TEST(Analysis, EmptyGraspListWarningNamesTheCause) {
+  const Analysis a = run("torus.stl", 3);
+  ASSERT_TRUE(a.grasps.search.top.empty());
+  const std::string& warning = a.warnings.back();
+  EXPECT_NE(warning.find("every pair between two kernels has rho = 0"), std::string::npos)
+      << warning;
+  EXPECT_NE(warning.find("try --rho surface"), std::string::npos) << warning;
+  const nlohmann::json rejected = analysisToJson(a, false)["search"]["rejected_by"];
+  long long sum = 0;
+  for (const char* key :
+       {"bridging", "sigma", "rho", "tau", "lambda", "width", "underflow", "passed"})
+    sum += rejected[key].get<long long>();
+  EXPECT_EQ(sum, a.grasps.search.pairs_total);
+  EXPECT_EQ(rejected["passed"], 0);
+  EXPECT_GT(rejected["rho"].get<long long>(), 0);
+}
+
 TEST(Analysis, MaxOpeningRejectsWiderPairs) {
   const Analysis free = run("ycb_006_mustard_bottle.obj", 3);
   ASSERT_FALSE(free.grasps.search.top.empty());
@@ -409,10 +429,12 @@ TEST(Analysis, FingersTooWideForTheSpoolCoreAreRejected) {
   // hub is narrower than they are), and the warning says why the list is empty.
   EXPECT_LT(b.grasps.search.top.size(), a.grasps.search.top.size());
   if (b.grasps.search.top.empty()) {
-    EXPECT_NE(
-        std::find_if(b.warnings.begin(), b.warnings.end(),
-                     [](const std::string& w) { return w.find("gripper") != std::string::npos; }),
-        b.warnings.end());
+    EXPECT_NE(std::find_if(b.warnings.begin(), b.warnings.end(),
+                           [](const std::string& w) {
+                             return w.find("the finger boxes collide at every one of the") !=
+                                    std::string::npos;
+                           }),
+              b.warnings.end());
   }
 }
 
