@@ -1,5 +1,7 @@
 #include "app/commands/analyze_command.h"
 
+#include <algorithm>
+#include <cctype>
 #include <iostream>
 #include <memory>
 #include <string>
@@ -21,8 +23,11 @@ CLI::Validator oneOf(const std::vector<std::pair<std::string, Enum>>& names) {
   for (const auto& [name, value] : names) list += (list.empty() ? "" : ", ") + name;
   return CLI::Validator(
       [names, list](std::string& text) {
+        std::string lower = text;
+        std::transform(lower.begin(), lower.end(), lower.begin(),
+                       [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
         for (const auto& [name, value] : names)
-          if (CLI::detail::to_lower(text) == name) {
+          if (lower == name) {
             text = std::to_string(static_cast<int>(value));
             return std::string();
           }
