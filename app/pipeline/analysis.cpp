@@ -79,7 +79,7 @@ std::map<std::pair<int, int>, double> outputEpsilons(const Analysis& a) {
   return by_pair;
 }
 
-// `options` in input units: the default opening (1e300) means none was set.
+// The warning for an empty grasp list: the cause the pair counts name (pair_rejections.h).
 std::string emptyGraspListWarning(const GraspOptions& options, const PairRejections& rejections) {
   return emptyListCause(rejections, options.contact.rho == RhoSource::kWaveFronts,
                         options.gripper.width > 0) +
