@@ -4,7 +4,6 @@
 #include <array>
 #include <cctype>
 #include <cstdio>
-#include <cstring>
 #include <memory>
 #include <optional>
 #include <string_view>
@@ -102,19 +101,6 @@ class StlWords {
 
 using Corner = std::array<double, 3>;
 
-struct CornerHash {
-  std::uint64_t operator()(const Corner& c) const {
-    std::uint64_t h = 0;
-    for (const double x : c) {
-      std::uint64_t bits;
-      const double normal = x + 0.0;  // -0 and +0 are one position
-      std::memcpy(&bits, &normal, sizeof bits);
-      h = (h ^ bits) * 0x9E3779B97F4A7C15ull;
-      h ^= h >> 29;
-    }
-    return h;
-  }
-};
 
 // solid name
 //   facet normal nx ny nz      ("normal nx ny nz" may be missing)
@@ -126,7 +112,7 @@ struct CornerHash {
 class AsciiStlParser {
  public:
   AsciiStlParser(const std::string& path, const LoadOptions& options)
-      : path_(path), options_(options), words_(path), numbering_(1024, CornerHash{}) {}
+      : path_(path), options_(options), words_(path), numbering_(1024, PositionHash<double>{}) {}
 
   std::pair<TriangleMesh, SceneCounts> read(LoadReport& report, long& merged_corners) {
     for (std::string_view word = words_.next(); !word.empty(); word = words_.next()) {
@@ -226,7 +212,7 @@ class AsciiStlParser {
   const std::string& path_;
   const LoadOptions& options_;
   StlWords words_;
-  FirstOccurrenceNumbering<Corner, CornerHash> numbering_;
+  FirstOccurrenceNumbering<Corner, PositionHash<double>> numbering_;
   std::vector<int> corner_numbers_;  // three per stored facet
   long facets_ = 0;                  // facets read, stored or not
   long solids_ = 0;

@@ -21,18 +21,7 @@ std::pair<TriangleMesh, SceneCounts> readBinaryStl(const std::string& path, std:
     throw InputError(path, "read error");
   }
   using Corner = std::array<float, 3>;
-  auto hashOf = [](const Corner& c) {
-    std::uint64_t h = 0;
-    for (const float x : c) {
-      std::uint32_t bits;
-      const float normal = x + 0.0f;  // -0 and +0 are one position
-      std::memcpy(&bits, &normal, sizeof bits);
-      h = (h ^ bits) * 0x9E3779B97F4A7C15ull;
-      h ^= h >> 29;
-    }
-    return h;
-  };
-  FirstOccurrenceNumbering<Corner, decltype(hashOf)> numbering(16, hashOf);
+  FirstOccurrenceNumbering<Corner, PositionHash<float>> numbering(16, PositionHash<float>{});
 
   TriangleMesh mesh;
   mesh.triangles.resize(facets, 3);

@@ -3,12 +3,33 @@
 // where other keys sit in the table, so the numbering does not depend on the hash.
 #pragma once
 
+#include <array>
 #include <cstddef>
 #include <cstdint>
+#include <cstring>
+#include <type_traits>
 #include <utility>
 #include <vector>
 
 namespace dk {
+
+/// A hash of a position given as three floats or doubles, by their bits: -0 and +0 hash alike
+/// (they compare equal, so they are one position).
+template <typename Real>
+struct PositionHash {
+  std::uint64_t operator()(const std::array<Real, 3>& position) const {
+    using Bits = std::conditional_t<sizeof(Real) == 4, std::uint32_t, std::uint64_t>;
+    std::uint64_t h = 0;
+    for (const Real x : position) {
+      Bits bits;
+      const Real normal = x + Real(0);
+      std::memcpy(&bits, &normal, sizeof bits);
+      h = (h ^ bits) * 0x9E3779B97F4A7C15ull;
+      h ^= h >> 29;
+    }
+    return h;
+  }
+};
 
 /// The distinct keys seen so far, numbered 0, 1, ... in order of first occurrence. Keys are the
 /// same when operator== says so (a key with a NaN coordinate is never found again); `Hash` maps
