@@ -24,7 +24,8 @@ json scoresToJson(const Analysis& a, const std::string& pairs_path,
                     {"factors", std::move(quality["factors"])},
                     {"contact_p", vec3Json(a.normalization.toInput(s.contact_p.point))},
                     {"contact_q", vec3Json(a.normalization.toInput(s.contact_q.point))},
-                    {"epsilon", s.epsilon}});
+                    {"epsilon", s.epsilon},
+                    {"rejected", s.rejected.empty() ? json(nullptr) : json(s.rejected)}});
   }
   json j;
   j["schema"] = "dkgrasp.score/1";

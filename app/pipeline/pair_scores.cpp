@@ -4,6 +4,8 @@
 #include <cmath>
 #include <numbers>
 
+#include "core/grasp/gripper_clearance.h"
+#include "core/grasp/pair_rejections.h"
 #include "core/mesh/nearest_point.h"
 #include "core/mesh/surface_query.h"
 
@@ -57,6 +59,8 @@ std::vector<PairScore> scoreContactPairs(const Analysis& a, const std::vector<Co
   const GraspField& field = a.grasps.field;
   std::vector<PairScore> scores(pairs.size());
   const bool surface_rho = a.patches_unit && a.grasp_options.contact.rho == RhoSource::kSurface;
+  const GripperGeometry& gripper = a.grasp_options.gripper;
+  const GripperClearance clearance(surface, gripper);
 #pragma omp parallel
   {
     PatchWorkspace workspace;  // one per thread; each pair's answer depends on it only
@@ -78,6 +82,12 @@ std::vector<PairScore> scoreContactPairs(const Analysis& a, const std::vector<Co
       else
         s.quality = evaluatePair(field, std::min(s.node_p, s.node_q), std::max(s.node_p, s.node_q),
                                  a.grasp_options.quality);
+      // The search's order: F's own zeros, then the opening, then the finger boxes (costly).
+      s.rejected = pairRejection(field, s.node_p, s.node_q, s.quality, (q - p).norm(),
+                                 a.grasp_options.search);
+      if (s.rejected.empty() && gripper.width > 0.0 && !clearance.reachable(p, q))
+        s.rejected = "fingers";
+      if (!s.rejected.empty()) s.quality.quality = 0.0;
       s.contact_p = surfaceContact(surface, p, q);
       s.contact_q = surfaceContact(surface, q, p);
       s.epsilon = pairEpsilon(surface, a.wrench_frame, p, q, a.epsilon_options);

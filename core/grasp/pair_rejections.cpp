@@ -128,6 +128,18 @@ PairRejections countPairRejections(const GraspField& f, const QualityOptions& qu
   return r;
 }
 
+std::string pairRejection(const GraspField& f, int p, int q, const PairQuality& pq, double width,
+                          const SearchOptions& search) {
+  if (!f.eligible[p] || !f.eligible[q] || f.kernel[p] < 0 || f.kernel[q] < 0) return "bridging";
+  if (f.kernel[p] == f.kernel[q]) return "sigma";
+  if (pq.features.rho == 0.0) return "rho";
+  if (pq.features.tau == 0.0) return "tau";
+  if (pq.factors.lambda == 0.0) return "lambda";
+  if (width > search.max_width) return "width";
+  if (pq.quality == 0.0) return "underflow";
+  return {};
+}
+
 long long pairsCounted(const PairRejections& r) {
   return r.bridging + r.sigma + r.rho + r.tau + r.lambda + r.width + r.underflow + r.passed;
 }

@@ -35,6 +35,13 @@ long long pairsCounted(const PairRejections& rejections);
 PairRejections countPairRejections(const GraspField& field, const QualityOptions& quality,
                                    const SearchOptions& search, bool pair_level = true);
 
+/// The first check, in the counts' order, that rules out the pair (p, q) of `field` whose
+/// evaluatePair result is `pq` and whose contacts are `width` apart (unit frame): "bridging",
+/// "sigma", "rho", "tau", "lambda", "width" or "underflow", the names of `search.rejected_by`;
+/// empty when it passes them all. The finger check is the caller's, as in the search.
+std::string pairRejection(const GraspField& field, int p, int q, const PairQuality& pq,
+                          double width, const SearchOptions& search);
+
 /// Why the grasp list is empty, as a clause: the check that removed the last pairs, with what
 /// to try. `wave_front_rho`: ρ is the paper's (suggest --rho surface when ρ is the cause);
 /// `fingers`: the finger check ran (the cause when pairs passed every other check).

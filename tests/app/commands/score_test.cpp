@@ -151,15 +151,62 @@ TEST_F(ScoreCommand, AgreesWithAnalyzeAndTheCubeClosedForm) {
   const json& centres = from_csv["pairs"][0];
   EXPECT_NEAR(centres["epsilon"].get<double>(), cubeEpsilon(), 1e-6 * cubeEpsilon());
   EXPECT_GT(centres["quality"].get<double>(), 0.0);
+  EXPECT_TRUE(centres["rejected"].is_null());
   const json& same_face = from_csv["pairs"][1];
   EXPECT_EQ(same_face["epsilon"].get<double>(), 0.0);
   EXPECT_EQ(same_face["quality"].get<double>(), 0.0);
+  EXPECT_EQ(same_face["rejected"], "sigma");  // one face, one kernel
   // The best grasp's own points map back to its nodes and get its F and ε.
   const json& again = from_csv["pairs"][2];
   EXPECT_EQ(again["nodes"], best["nodes"]);
   EXPECT_NEAR(again["quality"].get<double>(), best["quality"].get<double>(), 1e-12);
   EXPECT_NEAR(again["epsilon"].get<double>(), best["epsilon"].get<double>(), 1e-12);
   EXPECT_EQ(from_csv["parameters"], analysis["parameters"]);
+}
+
+// `score` rejects what the search rejects: a pair wider than --max-opening, and a pair the
+// finger boxes cannot reach (fingers wider than the spool's 0.289 gap between its flanges,
+// as in Analysis.FingersTooWideForTheSpoolCoreAreRejected), each with F = 0 and the reason.
+TEST_F(ScoreCommand, AppliesTheSearchsOpeningAndFingerChecks) {
+  writeText(root_ / "work" / "pairs.csv", "px,py,pz,qx,qy,qz\n26.75,17.34,12.5,1.75,17.34,12.5\n");
+  const auto scorePair = [&](const fs::path& mesh, std::vector<std::string> flags) {
+    std::vector<std::string> args = {"score",     mesh.string(), "--pairs",
+                                     "pairs.csv", "-o",          out_.string()};
+    args.insert(args.end(), flags.begin(), flags.end());
+    const Outcome r = run(args);
+    EXPECT_EQ(r.code, 0) << r.err;
+    return json::parse(readText(out_ / "score.json"))["pairs"][0];
+  };
+  const json wide_enough = scorePair(kBox, {"--max-opening", "26"});
+  EXPECT_TRUE(wide_enough["rejected"].is_null());
+  EXPECT_GT(wide_enough["quality"].get<double>(), 0.0);
+  const json too_wide = scorePair(kBox, {"--max-opening", "24"});  // the pair is 25 apart
+  EXPECT_EQ(too_wide["rejected"], "width");
+  EXPECT_EQ(too_wide["quality"].get<double>(), 0.0);
+  EXPECT_EQ(too_wide["factors"], wide_enough["factors"]);  // the factors stay as measured
+
+  // A grasp across the spool's core that thin fingers reach.
+  const fs::path spool = fs::path(DKGRASP_TEST_DATA) / "spool.off";
+  const std::vector<std::string> thin = {"--finger-width", "0.02", "--finger-depth", "0.1"};
+  std::vector<std::string> args = {"analyze", spool.string(), "-o", (root_ / "a").string()};
+  args.insert(args.end(), thin.begin(), thin.end());
+  ASSERT_EQ(run(args).code, 0);
+  const json analysis = json::parse(readText(root_ / "a" / "analysis.json"));
+  const auto onCore = [](const json& x) {
+    return x[0].get<double>() > -0.164 && x[0].get<double>() < 0.125 &&
+           std::hypot(x[1].get<double>(), x[2].get<double>()) < 0.25;
+  };
+  const auto core = std::find_if(analysis["grasps"].begin(), analysis["grasps"].end(),
+                                 [&](const json& g) { return onCore(g["p"]) && onCore(g["q"]); });
+  ASSERT_NE(core, analysis["grasps"].end()) << "no grasp across the spool's core";
+  writeText(root_ / "work" / "pairs.csv",
+            "px,py,pz,qx,qy,qz\n" + csvLine((*core)["p"], (*core)["q"]));
+  const json reached = scorePair(spool, thin);
+  EXPECT_TRUE(reached["rejected"].is_null());
+  EXPECT_NEAR(reached["quality"].get<double>(), (*core)["quality"].get<double>(), 1e-12);
+  const json blocked = scorePair(spool, {"--finger-width", "0.35", "--finger-depth", "0.3"});
+  EXPECT_EQ(blocked["rejected"], "fingers");
+  EXPECT_EQ(blocked["quality"].get<double>(), 0.0);
 }
 
 TEST_F(ScoreCommand, TorsionZeroGivesZeroAndIsEchoed) {
