@@ -4,19 +4,24 @@
 # off-screen context and the renderer that draws a scene into an image).
 
 # OpenCV: the Debian -dev packages used here ship no CMake config and no opencv4.pc (those come
-# with libopencv-dev, which pulls in Qt), so the modules are found by hand. videoio writes
-# H.264 through FFmpeg (render/image/video_encoding.cpp).
+# with libopencv-dev, which pulls in Qt), so the modules are found by hand. The binary links
+# core and imgproc only: imgcodecs and videoio load GDAL, FFmpeg and GStreamer, 0.12-0.14 s at
+# every process start. PNGs go through libpng (render/image/image_io.cpp) and H.264 through a
+# module loaded on first use (render/image/video_module.h); tests decode with imgcodecs.
 find_path(DKGRASP_OPENCV_INCLUDE_DIR opencv2/core.hpp PATH_SUFFIXES opencv4 REQUIRED)
-set(DKGRASP_OPENCV_LIBRARIES "")
 foreach(module core imgproc imgcodecs videoio)
   find_library(DKGRASP_OPENCV_${module}_LIBRARY opencv_${module} REQUIRED)
-  list(APPEND DKGRASP_OPENCV_LIBRARIES ${DKGRASP_OPENCV_${module}_LIBRARY})
 endforeach()
 if(NOT TARGET dkgrasp_opencv)
   add_library(dkgrasp_opencv INTERFACE IMPORTED GLOBAL)
   target_include_directories(dkgrasp_opencv SYSTEM INTERFACE ${DKGRASP_OPENCV_INCLUDE_DIR})
-  target_link_libraries(dkgrasp_opencv INTERFACE ${DKGRASP_OPENCV_LIBRARIES})
+  target_link_libraries(dkgrasp_opencv INTERFACE ${DKGRASP_OPENCV_core_LIBRARY}
+                                                 ${DKGRASP_OPENCV_imgproc_LIBRARY})
+  add_library(dkgrasp_opencv_codecs INTERFACE IMPORTED GLOBAL)
+  target_link_libraries(dkgrasp_opencv_codecs INTERFACE dkgrasp_opencv
+                        ${DKGRASP_OPENCV_imgcodecs_LIBRARY} ${DKGRASP_OPENCV_videoio_LIBRARY})
 endif()
+find_package(PNG REQUIRED)
 
 find_package(Freetype REQUIRED)
 find_package(PkgConfig REQUIRED)

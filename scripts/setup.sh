@@ -12,7 +12,7 @@ packages=(
   libosmesa6-dev libegl-dev libegl-mesa0 libgl1-mesa-dri
   # Images and video without Qt: libopencv-dev would drag in Qt5 and VTK (~1 GB).
   libopencv-core-dev libopencv-imgproc-dev libopencv-imgcodecs-dev libopencv-videoio-dev
-  libwebp-dev libfreetype-dev fonts-dejavu-core
+  libwebp-dev libfreetype-dev fonts-dejavu-core libpng-dev
   # The report pages are tested in a real browser (tests/app/report/report_browser_test.cpp).
   chromium
 )

@@ -53,7 +53,8 @@ dkgrasp_add_tests(core/grasp LIBS dkgrasp_grasp core_test_support)
 dkgrasp_add_tests(core/quality LIBS dkgrasp_quality core_test_support)
 dkgrasp_add_tests(core/eval LIBS dkgrasp_eval core_test_support)
 
-dkgrasp_add_test_support(render dkgrasp_render)
+# Only the tests that decode PNGs or videos link OpenCV's codecs (0.12-0.14 s per process).
+dkgrasp_add_test_support(render dkgrasp_render dkgrasp_opencv_codecs)
 dkgrasp_add_tests(render/scene LIBS dkgrasp_render_scene render_test_support)
 dkgrasp_add_tests(render/image LIBS dkgrasp_render_image render_test_support)
 dkgrasp_add_tests(render/gl LIBS dkgrasp_render_gl render_test_support)
@@ -61,9 +62,9 @@ dkgrasp_add_tests(render/gl LIBS dkgrasp_render_gl render_test_support)
 dkgrasp_add_test_support(app dkgrasp_core)
 dkgrasp_add_tests(app/pipeline LIBS dkgrasp_pipeline dkgrasp_files app_test_support core_test_support
                                     OpenMP::OpenMP_CXX)
-dkgrasp_add_tests(app/figures LIBS dkgrasp_figures app_test_support)
-dkgrasp_add_tests(app/report LIBS dkgrasp_report app_test_support)
-dkgrasp_add_tests(app/commands LIBS dkgrasp_commands app_test_support)
+dkgrasp_add_tests(app/figures LIBS dkgrasp_figures app_test_support dkgrasp_opencv_codecs)
+dkgrasp_add_tests(app/report LIBS dkgrasp_report app_test_support dkgrasp_opencv_codecs)
+dkgrasp_add_tests(app/commands LIBS dkgrasp_commands app_test_support dkgrasp_opencv_codecs)
 
 # Environment, labels and serial runs by test name (test_properties.cmake), once every list is
 # discovered.

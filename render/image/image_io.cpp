@@ -1,13 +1,15 @@
 #include "render/image/image_io.h"
 
 #include <fcntl.h>
+#include <png.h>
 #include <sys/stat.h>
 #include <unistd.h>
+#include <zlib.h>
 
 #include <cerrno>
+#include <csetjmp>
 #include <cstdio>
 #include <cstring>
-#include <opencv2/imgcodecs.hpp>
 #include <stdexcept>
 
 namespace dk::render {
@@ -20,22 +22,59 @@ std::string systemError(const std::string& path, const char* what) {
 
 }  // namespace
 
+// libpng itself rather than OpenCV's imgcodecs: loading imgcodecs (with GDAL and the other
+// codecs it links) costs 0.12 s at every process start, and only PNG is ever written.
 std::vector<unsigned char> encodePng(const cv::Mat& image, PngMode mode) {
   if (image.empty() || image.depth() != CV_8U ||
       (image.channels() != 1 && image.channels() != 3 && image.channels() != 4)) {
     throw std::invalid_argument("encodePng: need a non-empty 8-bit image with 1, 3 or 4 channels");
   }
+  png_structp png = png_create_write_struct(PNG_LIBPNG_VER_STRING, nullptr, nullptr, nullptr);
+  png_infop info = png ? png_create_info_struct(png) : nullptr;
+  if (!info) {
+    png_destroy_write_struct(&png, nullptr);
+    throw std::runtime_error("encodePng: libpng could not start");
+  }
   std::vector<unsigned char> bytes;
-  // OpenCV picks its speed-tuned path (Sub filter only, level 1, RLE) exactly when no level is
-  // given; giving any level switches libpng to adaptive filtering, which is what costs time.
-  std::vector<int> parameters;
-  if (mode == PngMode::kCompact) {
-    parameters = {cv::IMWRITE_PNG_COMPRESSION, 6, cv::IMWRITE_PNG_STRATEGY,
-                  cv::IMWRITE_PNG_STRATEGY_RLE};
+  // libpng reports errors by longjmp; nothing with a destructor lives between here and there
+  // but `bytes`, which is declared before the jump point.
+  if (setjmp(png_jmpbuf(png))) {
+    png_destroy_write_struct(&png, &info);
+    throw std::runtime_error("encodePng: libpng could not encode the image");
   }
-  if (!cv::imencode(".png", image, bytes, parameters)) {
-    throw std::runtime_error("encodePng: OpenCV could not encode the image");
+  png_set_write_fn(
+      png, &bytes,
+      [](png_structp p, png_bytep data, png_size_t size) {
+        auto* out = static_cast<std::vector<unsigned char>*>(png_get_io_ptr(p));
+        try {  // no exception may cross libpng's C frames
+          out->insert(out->end(), data, data + size);
+        } catch (...) {
+          png_error(p, "out of memory");
+        }
+      },
+      nullptr);
+  const int channels = image.channels();
+  const int colour = channels == 1   ? PNG_COLOR_TYPE_GRAY
+                     : channels == 3 ? PNG_COLOR_TYPE_RGB
+                                     : PNG_COLOR_TYPE_RGB_ALPHA;
+  png_set_IHDR(png, info, static_cast<png_uint_32>(image.cols),
+               static_cast<png_uint_32>(image.rows), 8, colour, PNG_INTERLACE_NONE,
+               PNG_COMPRESSION_TYPE_DEFAULT, PNG_FILTER_TYPE_DEFAULT);
+  // kFast: one cheap row filter (Sub) and zlib's fastest level; kCompact: libpng's adaptive
+  // filters at zlib's default level. Both run-length: renders are large flat areas.
+  if (mode == PngMode::kFast) {
+    png_set_filter(png, PNG_FILTER_TYPE_BASE, PNG_FILTER_SUB);
+    png_set_compression_level(png, Z_BEST_SPEED);
+  } else {
+    png_set_compression_level(png, 6);
   }
+  png_set_compression_strategy(png, Z_RLE);
+  png_write_info(png, info);
+  if (channels > 1) png_set_bgr(png);  // OpenCV's images are BGR(A)
+  for (int y = 0; y < image.rows; ++y)
+    png_write_row(png, const_cast<png_bytep>(image.ptr<unsigned char>(y)));
+  png_write_end(png, nullptr);
+  png_destroy_write_struct(&png, &info);
   return bytes;
 }
 

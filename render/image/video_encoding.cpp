@@ -6,22 +6,14 @@
 
 #include <cmath>
 #include <opencv2/imgproc.hpp>
-#include <opencv2/videoio.hpp>
 #include <stdexcept>
 #include <utility>
+
+#include "render/image/video_module.h"
 
 namespace dk::render {
 
 namespace {
-
-std::string fourccText(int code) {
-  std::string s;
-  for (int i = 0; i < 4; ++i) {
-    const char c = static_cast<char>((code >> (8 * i)) & 0xff);
-    s += c >= 0x20 && c < 0x7f ? c : '?';
-  }
-  return s;
-}
 
 void checkFrame(const cv::Mat& bgr, int width, int height, const char* who) {
   if (bgr.type() != CV_8UC3 || bgr.cols != width || bgr.rows != height)
@@ -34,14 +26,16 @@ void checkFrame(const cv::Mat& bgr, int width, int height, const char* who) {
 }  // namespace
 
 VideoInfo probeVideo(const std::filesystem::path& path) {
-  cv::VideoCapture capture(path.string(), cv::CAP_FFMPEG);
-  if (!capture.isOpened()) throw std::runtime_error(path.string() + ": OpenCV cannot open it");
+  DkVideoHeader header{};
+  char message[512] = "";
+  if (videoModule().probe(path.string().c_str(), &header, message, sizeof message) != 0)
+    throw std::runtime_error(message);
   VideoInfo info;
-  info.fourcc = fourccText(static_cast<int>(capture.get(cv::CAP_PROP_FOURCC)));
-  info.frames = static_cast<int>(std::lround(capture.get(cv::CAP_PROP_FRAME_COUNT)));
-  info.width = static_cast<int>(capture.get(cv::CAP_PROP_FRAME_WIDTH));
-  info.height = static_cast<int>(capture.get(cv::CAP_PROP_FRAME_HEIGHT));
-  info.fps = capture.get(cv::CAP_PROP_FPS);
+  info.fourcc = header.fourcc;
+  info.frames = header.frames;
+  info.width = header.width;
+  info.height = header.height;
+  info.fps = header.fps;
   return info;
 }
 
@@ -52,7 +46,11 @@ struct H264Writer::Impl {
   int width = 0, height = 0;
   int frames = 0;
   bool finished = false;
-  cv::VideoWriter writer;
+  void* writer = nullptr;  // the video module's; closed by finish() or the destructor
+
+  ~Impl() {
+    if (writer) videoModule().close(writer);
+  }
 };
 
 H264Writer::H264Writer(const std::filesystem::path& path, int width, int height, double fps)
@@ -69,31 +67,28 @@ H264Writer::H264Writer(const std::filesystem::path& path, int width, int height,
   impl_->path = path;
   impl_->width = width;
   impl_->height = height;
-  // The FFmpeg backend by name: another backend (GStreamer, if OpenCV had one) could pick
-  // another container or codec for the same fourcc.
-  const int fourcc = cv::VideoWriter::fourcc('a', 'v', 'c', '1');
-  if (!impl_->writer.open(path.string(), cv::CAP_FFMPEG, fourcc, fps, cv::Size(width, height),
-                          true))
-    throw std::runtime_error(path.string() +
-                             ": OpenCV's VideoWriter cannot encode H.264 (fourcc avc1) here; "
-                             "it needs OpenCV's FFmpeg backend with an H.264 encoder (libx264)");
+  char message[512] = "";
+  impl_->writer =
+      videoModule().open(path.string().c_str(), width, height, fps, message, sizeof message);
+  if (!impl_->writer) throw std::runtime_error(message);
 }
 
 H264Writer::H264Writer(H264Writer&&) noexcept = default;
 H264Writer& H264Writer::operator=(H264Writer&&) noexcept = default;
-H264Writer::~H264Writer() = default;  // cv::VideoWriter releases (and closes) the file
+H264Writer::~H264Writer() = default;  // Impl closes the module's writer
 
 void H264Writer::write(const cv::Mat& bgr) {
   if (impl_->finished) throw std::logic_error("H264Writer::write after finish");
   checkFrame(bgr, impl_->width, impl_->height, "H.264");
-  impl_->writer.write(bgr);
+  videoModule().write(impl_->writer, bgr.ptr<unsigned char>(), bgr.step);
   ++impl_->frames;
 }
 
 void H264Writer::finish() {
   if (impl_->finished) return;
   impl_->finished = true;
-  impl_->writer.release();
+  videoModule().close(impl_->writer);
+  impl_->writer = nullptr;
   if (impl_->frames == 0) throw std::runtime_error(impl_->path.string() + ": no frames written");
   // VideoWriter reports no encoding error: read the file's header back to be sure it is what
   // was asked for.

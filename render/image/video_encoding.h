@@ -1,5 +1,6 @@
-// Frame sequences as video files: H.264 in MP4 through OpenCV's VideoWriter (FFmpeg), animated
-// WebP through libwebp's WebPAnimEncoder, and the decoders that check them.
+// Frame sequences as video files: H.264 in MP4 through OpenCV's VideoWriter (FFmpeg, in a
+// module loaded on first use: video_module.h), animated WebP through libwebp's
+// WebPAnimEncoder, and the decoders that check them.
 #pragma once
 
 #include <filesystem>
