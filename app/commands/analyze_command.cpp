@@ -85,6 +85,9 @@ void addAnalysisFlags(CommandLine& cli, CLI::App* command, AnalysisOptions& o) {
   cli.option(command, "grasp.search.top_k", "--top", g.search.top_k,
              "strategy 1: the global top K pairs")
       ->capture_default_str();
+  cli.option(command, "grasp.search.kernel_pairs", "--kernel-pairs", g.search.kernel_pairs,
+             "strategy 2: list the N strongest kernel pairs that hold a grasp (0: every one)")
+      ->capture_default_str();
   command->add_flag("--exhaustive", g.search.exhaustive,
                     "brute force over all pairs (the reference the fast search must equal)");
   cli.option(command, "grasp.search.max_width", "--max-opening", g.search.max_width,

@@ -229,6 +229,28 @@ class BranchAndBound {
   SearchResult& stats_;
 };
 
+// Every pair of kernels (a < b), strongest first: descending m(a) + m(b), ties in (a, b) order.
+std::vector<std::pair<int, int>> kernelPairsStrongestFirst(const GraspField& f, int kernels) {
+  std::vector<std::pair<int, int>> all;
+  for (int a = 0; a < kernels; ++a)
+    for (int b = a + 1; b < kernels; ++b) all.emplace_back(a, b);
+  auto votes = [&](int k) {
+    return static_cast<size_t>(k) < f.kernel_votes.size() ? f.kernel_votes[k] : 0.0;
+  };
+  std::stable_sort(all.begin(), all.end(), [&](const auto& x, const auto& y) {
+    return votes(x.first) + votes(x.second) > votes(y.first) + votes(y.second);
+  });
+  return all;
+}
+
+// Strategy 2's answer from the kernel pairs strongest first: the first `limit` that hold a
+// grasp (all when limit is 0), then back in (a, b) order.
+void keepStrongest(std::vector<KernelPairGrasps>& found, int limit) {
+  if (limit > 0 && found.size() > static_cast<size_t>(limit)) found.resize(limit);
+  std::sort(found.begin(), found.end(),
+            [](const auto& x, const auto& y) { return std::pair(x.a, x.b) < std::pair(y.a, y.b); });
+}
+
 SearchResult bruteForce(const GraspField& f, const QualityOptions& q, const SearchOptions& s,
                         const PairFilter& filter) {
   SearchResult r;
@@ -249,8 +271,16 @@ SearchResult bruteForce(const GraspField& f, const QualityOptions& q, const Sear
             filter);
     }
   r.top = std::move(top.items());
-  for (auto& [key, list] : per_pair)
-    if (!list.items().empty()) r.kernel_pairs.push_back({key.first, key.second, list.items()});
+  int kernels = 0;
+  for (int k : f.kernel) kernels = std::max(kernels, k + 1);
+  for (auto [a, b] : kernelPairsStrongestFirst(f, kernels)) {
+    ++r.kernel_pairs_searched;
+    const auto found = per_pair.find({a, b});
+    if (found != per_pair.end() && !found->second.items().empty())
+      r.kernel_pairs.push_back({a, b, found->second.items()});
+    if (s.kernel_pairs > 0 && r.kernel_pairs.size() == static_cast<size_t>(s.kernel_pairs)) break;
+  }
+  keepStrongest(r.kernel_pairs, s.kernel_pairs);
   return r;
 }
 
@@ -277,17 +307,18 @@ SearchResult searchGrasps(const GraspField& f, const QualityOptions& q, const Se
       if (!t.nodes.empty()) buildCluster(t, f, 0, static_cast<int>(t.nodes.size()), s.leaf_size);
 
     BranchAndBound search(f, q, s, filter, trees, r);
-    std::vector<std::pair<int, int>> all;
-    for (int a = 0; a < kernels; ++a)
-      for (int b = a + 1; b < kernels; ++b) all.emplace_back(a, b);
+    const std::vector<std::pair<int, int>> all = kernelPairsStrongestFirst(f, kernels);
     RankedList top(s.top_k);
     search.run(all, top);
     r.top = std::move(top.items());
     for (auto [a, b] : all) {
+      ++r.kernel_pairs_searched;
       RankedList list(s.per_kernel_pair);
       search.run({{a, b}}, list);
       if (!list.items().empty()) r.kernel_pairs.push_back({a, b, std::move(list.items())});
+      if (s.kernel_pairs > 0 && r.kernel_pairs.size() == static_cast<size_t>(s.kernel_pairs)) break;
     }
+    keepStrongest(r.kernel_pairs, s.kernel_pairs);
   }
   r.pairs_total = n * (n - 1) / 2;
   return r;

@@ -31,6 +31,11 @@ using PairFilter = std::function<bool(int p, int q)>;
 struct SearchOptions {
   int top_k = 20;            ///< strategy 1: the global top K by F
   int per_kernel_pair = 3;   ///< strategy 2: the best pairs of every pair of kernels
+  /// Strategy 2 lists at most this many kernel pairs: the strongest that hold a grasp, by
+  /// descending m(a) + m(b), ties in (a, b) order; 0 lists every one (the paper's). On
+  /// free-form objects with ρ_s nearly every pair of 100-800 kernels holds one, and listing
+  /// them all wrote a 1.7 GB analysis.json for the open bunny at L = 5.
+  int kernel_pairs = 100;
   bool exhaustive = false;   ///< brute force over all n(n-1)/2 pairs (the reference)
   double max_width = 1e300;  ///< |PQ| limit in the unit frame (the gripper's opening)
   int leaf_size = 8;         ///< nodes per leaf of the per-kernel cluster trees
@@ -40,6 +45,7 @@ struct SearchOptions {
 struct SearchResult {
   std::vector<Grasp> top;                      ///< strategy 1, best first; only F > 0
   std::vector<KernelPairGrasps> kernel_pairs;  ///< strategy 2, pairs with some F > 0, (a, b) order
+  long long kernel_pairs_searched = 0;  ///< kernel pairs strategy 2 looked at before it had enough
   long long pairs_total = 0;                   ///< n(n-1)/2
   long long pairs_evaluated = 0;               ///< pairs whose F was computed (both strategies)
   long long pairs_tested = 0;   ///< pairs looked at in a leaf (incl. cheap rejections)

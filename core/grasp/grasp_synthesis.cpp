@@ -28,6 +28,7 @@ void validate(const GraspOptions& o) {
   requireRange(o.quality.mu, 0.0, 10.0, "grasp.quality.mu");
   requireRange(o.search.top_k, 0, 100000, "grasp.search.top_k");
   requireRange(o.search.per_kernel_pair, 0, 1000, "grasp.search.per_kernel_pair");
+  requireRange(o.search.kernel_pairs, 0, 1000000, "grasp.search.kernel_pairs");
   if (!(o.search.max_width > 0.0)) throw OptionError("grasp.search.max_width", "must be positive");
   requireRange(o.gripper.width, 0.0, 10.0, "grasp.gripper.width");
   requireRange(o.gripper.depth, 0.0, 10.0, "grasp.gripper.depth");
@@ -73,6 +74,7 @@ GraspField graspField(const MwsModel& model, const SimplifiedNormalRepresentatio
   }
   f.rho = contact.rho == RhoSource::kSurface ? surface.rho : safety.rho;
   f.eligible = contactCandidates(model, snr);
+  for (const DirectionKernel& k : snr.kernels) f.kernel_votes.push_back(k.votes);
   return f;
 }
 

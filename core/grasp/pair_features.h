@@ -27,6 +27,9 @@ struct GraspField {
   std::vector<double> cc2, cc3;  ///< cone curvature of orders 2 and 3
   std::vector<double> rho;       ///< safety distance ρ(P)
   std::vector<char> eligible;    ///< 0: never a contact (bridging node, outside every DK)
+  /// m(k), the votes of each kernel: strategy 2 takes the strongest kernel pairs first. Empty:
+  /// all equal, so kernel pairs go in (a, b) order.
+  std::vector<double> kernel_votes;
 };
 
 /// The six features of spec §8 (radians, unit-frame lengths).

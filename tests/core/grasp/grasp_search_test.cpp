@@ -2,7 +2,10 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+
 #include "core/grasp/grasp_synthesis.h"
+#include "core/grasp/strongest_kernel_pairs.h"
 #include "core/util/errors.h"
 #include "tests/core/support/test_pipeline.h"
 #include "tests/core/support/test_shapes.h"
@@ -73,6 +76,44 @@ TEST_P(BruteForceEquality, BothStrategiesEqualTheBruteForce) {
   // An arbitrary exact rule standing in for the gripper check.
   const PairFilter odd_sum = [](int p, int q) { return (p + q) % 2 == 1; };
   expectSameSearch(field, {}, search, what + " width+filter", odd_sum);
+
+  SearchOptions capped;
+  capped.kernel_pairs = 2;  // strategy 2 stops after the two strongest that hold a grasp
+  expectSameSearch(field, {}, capped, what + " two kernel pairs");
+}
+
+// The cap on strategy 2's list keeps exactly the strongest kernel pairs that hold a grasp (the
+// order panel 11 and the ε stage read), each with the same grasps as without the cap.
+TEST(GraspSearch, KernelPairCapKeepsTheStrongestThatHoldAGrasp) {
+  const auto object = test::analyzeMesh(duck(), 3);
+  const GraspField& field = object.grasps.field;
+  SearchOptions all;
+  all.kernel_pairs = 0;
+  const SearchResult every = searchGrasps(field, {}, all);
+  ASSERT_GT(every.kernel_pairs.size(), 6u);
+  EXPECT_EQ(every.kernel_pairs_searched,
+            static_cast<long long>(object.grasps.snr.kernels.size() *
+                                   (object.grasps.snr.kernels.size() - 1) / 2));
+  SearchOptions capped;
+  capped.kernel_pairs = 5;
+  const SearchResult five = searchGrasps(field, {}, capped);
+  ASSERT_EQ(five.kernel_pairs.size(), 5u);
+  EXPECT_LT(five.kernel_pairs_searched, every.kernel_pairs_searched);
+  expectSameGrasps(five.top, every.top, "strategy 1 does not change");
+  std::vector<std::pair<int, int>> expected;
+  for (const KernelPairGrasps* kp :
+       strongestKernelPairs(every.kernel_pairs, object.grasps.snr.kernels, 5))
+    expected.emplace_back(kp->a, kp->b);
+  std::sort(expected.begin(), expected.end());
+  for (size_t k = 0; k < 5; ++k) {
+    EXPECT_EQ(std::pair(five.kernel_pairs[k].a, five.kernel_pairs[k].b), expected[k]) << k;
+    const auto same = std::find_if(every.kernel_pairs.begin(), every.kernel_pairs.end(),
+                                   [&](const KernelPairGrasps& kp) {
+                                     return kp.a == expected[k].first && kp.b == expected[k].second;
+                                   });
+    ASSERT_NE(same, every.kernel_pairs.end());
+    expectSameGrasps(five.kernel_pairs[k].grasps, same->grasps, "kernel pair " + std::to_string(k));
+  }
 }
 
 INSTANTIATE_TEST_SUITE_P(
