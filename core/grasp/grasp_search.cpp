@@ -119,9 +119,23 @@ int buildCluster(KernelTree& t, const GraspField& f, int begin, int end, int lea
   return index;
 }
 
+// A lower bound of λ, the distance from O to the line PQ, over P in ball A and Q in ball B
+// (dist > reach): for any point X of the line, λ = |X| sin ∠(X, d); take X = P, with |P| at least
+// |c_A| − r_A, ∠(P, c_A) at most asin(r_A / |c_A|), and d within `spread` of the direction e
+// between the centres; sin is concave on [0, π], so its least is at an end of that range.
+double lambdaLowerBound(const Cluster& A, const Eigen::Vector3d& e, double spread) {
+  const double reach = A.centre.norm();
+  if (!(reach > A.radius)) return 0.0;
+  const double tilt = std::asin(A.radius / reach) + spread;
+  const double middle = angle(A.centre, e);
+  const double lo = std::max(0.0, middle - tilt), hi = std::min(std::numbers::pi, middle + tilt);
+  return (reach - A.radius) * std::min(std::sin(lo), std::sin(hi));
+}
+
 // An upper bound of F over all pairs (P in A, Q in B), from the necessary conditions of each
 // factor: τ through the normal cones, the width, Fα through the directions between the two
-// balls, and Fχ·Fρ through the per-node bounds. 0 when no pair can have F > 0.
+// balls, Fλ through the lines between them, and Fχ·Fρ through the per-node bounds. 0 when no
+// pair can have F > 0.
 class PairBound {
  public:
   PairBound(const QualityOptions& q, const SearchOptions& s)
@@ -137,16 +151,21 @@ class PairBound {
     constexpr double kSlack = 1e-9;  // radians: covers the rounding of the angles below
     if (!q_.strict_antipodal && angle(A.axis, -B.axis) - A.cone - B.cone > 2.0 * theta_ + kSlack)
       return 0.0;
-    double alpha = 0.0;
+    double alpha = 0.0, lambda = 0.0;
     if (dist > reach) {
       const Eigen::Vector3d e = between / dist;
       const double spread = std::asin(std::min(1.0, reach / dist));
       const double alpha_p = angle(-A.axis, e) - A.cone - spread;
       const double alpha_q = angle(B.axis, e) - B.cone - spread;
       alpha = std::max(0.0, std::max(alpha_p, alpha_q) - kSlack);
+      lambda = std::max(
+          0.0, std::max(lambdaLowerBound(A, e, spread), lambdaLowerBound(B, e, spread)) - kSlack);
     }
     if (q_.strict_antipodal && alpha > theta_) return 0.0;
     bound *= std::exp(-q_.a * alpha);
+    bound *=
+        q_.lambda_exponential ? std::exp(-lambda * lambda) : std::max(0.0, 1.0 - lambda * lambda);
+    if (!(bound > 0.0)) return 0.0;
     return bound * (1.0 + 1e-9) + 1e-15;  // never below F's own rounding
   }
 
