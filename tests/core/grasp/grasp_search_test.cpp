@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include "core/grasp/grasp_approach.h"
 #include "core/grasp/grasp_synthesis.h"
 #include "core/util/errors.h"
 #include "tests/core/support/test_pipeline.h"
@@ -73,6 +74,24 @@ TEST_P(BruteForceEquality, BothStrategiesEqualTheBruteForce) {
   // An arbitrary exact rule standing in for the gripper check.
   const PairFilter odd_sum = [](int p, int q) { return (p + q) % 2 == 1; };
   expectSameSearch(field, {}, search, what + " width+filter", odd_sum);
+
+  // The gripper check as the pipeline runs it: the panda on the object taken to be 0.1 m in
+  // radius (10 unit lengths per metre), its opening as the width limit.
+  ApproachOptions approach;
+  approach.contact_tolerance = 0.25 * object.model.fit.quality.spacing_mean;
+  approach.clearance_cap = 0.2;
+  const ApproachSearch hand(*object.surface, builtinGripper("panda")->scaled(10.0), approach);
+  long long rejected = 0;
+  const PairFilter gripper = [&](int p, int q) {
+    const bool found =
+        hand.find(field.positions.row(p).transpose(), field.positions.row(q).transpose()).found();
+    rejected += !found;
+    return found;
+  };
+  SearchOptions with_gripper;
+  with_gripper.max_width = 0.08 * 10.0;
+  expectSameSearch(field, {}, with_gripper, what + " gripper", gripper);
+  RecordProperty("gripper_rejections", std::to_string(rejected));
 }
 
 INSTANTIATE_TEST_SUITE_P(
