@@ -22,6 +22,8 @@ set(dkgrasp_slow_tests
   "^QuadricDecimation\\.ClosedBunnyStaysGenusZeroAndNearTheScan$"
   "^RealMeshFit\\.ErrorFallsAsTheLevelRises$"
   "^Meshes/SurfaceRho\\."
+  "^GripperAnalysis\\.NoTopTenGraspOfTheCupPutsAFingerOrThePalmIntoIt$"
+  "^GripperAnalysis\\.MetresAndMillimetresGiveTheSamePosesScaledAndAutoGuessesBoth$"
 )
 # `RUN_SERIAL`: tests that time themselves, fill memory or drive a browser, so that under
 # `ctest -j` they do not run beside another test.

@@ -8,8 +8,10 @@
 #include <utility>
 #include <vector>
 
+#include "app/commands/usage_error.h"
 #include "app/files/analysis_files.h"
 #include "app/files/output_files.h"
+#include "app/files/pose_export.h"
 
 namespace dk {
 
@@ -107,10 +109,58 @@ void addAnalysisFlags(CommandLine& cli, CLI::App* command, AnalysisOptions& o) {
              "epsilon of strategy 2's grasps in only the N strongest kernel pairs (the rest: "
              "null)")
       ->capture_default_str();
+  std::string builtins;
+  for (const std::string& name : builtinGripperNames()) builtins += name + "|";
+  cli.option(command, "gripper", "--gripper", o.gripper,
+             "gripper that checks every grasp: " + builtins +
+                 "FILE (docs/gripper.md) or none (contacts only)")
+      ->capture_default_str();
+  cli.option(command, "units", "--units", o.units,
+             "length unit of the mesh: m, cm, mm, in or auto (guessed from its size, with a "
+             "warning)")
+      ->transform(oneOf<LengthUnits>({{"auto", LengthUnits::kAuto},
+                                      {"m", LengthUnits::kMetres},
+                                      {"cm", LengthUnits::kCentimetres},
+                                      {"mm", LengthUnits::kMillimetres},
+                                      {"in", LengthUnits::kInches}}))
+      ->default_str("auto");
+  auto from = std::make_shared<std::vector<double>>();
+  cli.bind(command, "approach.from",
+           command
+               ->add_option("--approach-from", *from,
+                            "X,Y,Z: the gripper comes from this side (0,0,1: from above, z up), "
+                            "within --approach-cone")
+               ->delimiter(',')
+               ->expected(3));
+  cli.option(command, "approach.cone_degrees", "--approach-cone", o.approach.cone_degrees,
+             "half-angle in degrees of the --approach-from cone")
+      ->capture_default_str();
+  cli.option(command, "approach.steps", "--approach-steps", o.approach.steps,
+             "approach directions tried around PQ (every 360/N degrees)")
+      ->capture_default_str();
+  cli.option(command, "approach.clearance_cap", "--clearance-cap", o.approach.clearance_cap,
+             "clearance is measured up to this distance, in metres")
+      ->capture_default_str();
   // One friction coefficient for the object unless ε's is given apart.
-  command->parse_complete_callback([&o, epsilon_mu] {
+  command->parse_complete_callback([&o, epsilon_mu, from] {
     if (epsilon_mu->count() == 0) o.epsilon.mu = o.grasp.quality.mu;
+    if (from->size() == 3) o.approach.from = {(*from)[0], (*from)[1], (*from)[2]};
   });
+}
+
+void addExportPosesFlag(CLI::App* command, std::string& path) {
+  command->add_option("--export-poses", path,
+                      "also write strategy 1's grasps as gripper poses, CSV "
+                      "rank,quality,epsilon,opening,T00..T33 (needs --gripper)");
+}
+
+void checkExportPoses(const std::string& path, const AnalysisOptions& options) {
+  if (!path.empty() && options.gripper == "none")
+    throw UsageError("--export-poses needs a gripper: give --gripper NAME|FILE");
+}
+
+void writeExportedPoses(const std::string& path, const Analysis& analysis) {
+  if (!path.empty()) writeFileAtomically(path, posesCsv(analysis));
 }
 
 void addAnalyzeCommand(CommandLine& cli) {
@@ -118,11 +168,13 @@ void addAnalyzeCommand(CommandLine& cli) {
   CLI::App* command = cli.addCommand(
       "analyze", "Build the MWS model of a mesh and write DIR/analysis.json and DIR/model.ply",
       [options] {
+        checkExportPoses(options->export_poses, options->analysis);
         const Analysis analysis = analyze(options->analysis);
         const std::filesystem::path dir = options->out_dir.empty()
                                               ? defaultOutputDir(options->analysis.mesh_path)
                                               : options->out_dir;
         writeAnalysisFiles(analysis, dir, options->per_node);
+        writeExportedPoses(options->export_poses, analysis);
         printWarnings(analysis);
         std::cout << (dir / "analysis.json").string() << "\n";
         return 0;
@@ -130,6 +182,7 @@ void addAnalyzeCommand(CommandLine& cli) {
   addMeshArgument(cli, command, options->analysis.mesh_path)->required();
   addOutputFolder(command, options->out_dir);
   command->add_flag("--per-node", options->per_node, "add per-node arrays to analysis.json");
+  addExportPosesFlag(command, options->export_poses);
   addAnalysisFlags(cli, command, options->analysis);
 }
 

@@ -4,6 +4,7 @@
 #include <system_error>
 #include <vector>
 
+#include "app/commands/analyze_command.h"
 #include "app/commands/sheet_command.h"
 #include "core/util/errors.h"
 
@@ -45,6 +46,7 @@ void addRunCommand(CommandLine& cli) {
       command->add_option("MESH", options->sheet.analysis.mesh_path,
                           std::string("input mesh (default: the bundled ") + kBundledSample + ")"));
   addSheetFlags(cli, command, options->sheet, options->out_dir);
+  addExportPosesFlag(command, options->export_poses);
 }
 
 }  // namespace dk

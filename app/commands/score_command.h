@@ -7,6 +7,7 @@
 
 #include "app/commands/command_line.h"
 #include "app/pipeline/analysis.h"
+#include "app/pipeline/gripper_pose.h"
 
 namespace dk {
 
@@ -14,6 +15,8 @@ namespace dk {
 struct ScoreCommandOptions {
   AnalysisOptions analysis;       ///< the pipeline's options
   std::string pairs_path;         ///< CSV or JSON pairs file (app/files/contact_pairs_file.h)
+  std::string poses_path;         ///< or gripper poses (app/files/poses_file.h); one of the two
+  PoseConvention convention = PoseConvention::kDkgrasp;  ///< how the poses' frame sits
   std::filesystem::path out_dir;  ///< empty: defaultOutputDir(mesh)
 };
 

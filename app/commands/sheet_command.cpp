@@ -32,6 +32,7 @@ int runSheet(const SheetCommandOptions& command_options) {
   const SheetOptions& options = command_options.sheet;
   // Every option is checked before the analysis starts (pbrt style).
   validate(options.analysis);
+  checkExportPoses(command_options.export_poses, options.analysis);
   FigureOptions figures = options.figures;
   figures.axes = viewAxesFor(options.up_axis, "figures.up_axis");
   validate(figures);
@@ -47,6 +48,7 @@ int runSheet(const SheetCommandOptions& command_options) {
   // Nothing is written before everything is drawn.
   writeAnalysisFiles(analysis, dir, options.per_node);
   writeSheetFiles(files, dir);
+  writeExportedPoses(command_options.export_poses, analysis);
   printWarnings(analysis);
   std::cout << (dir / "sheet.png").string() << "\n";
   return 0;
@@ -61,6 +63,7 @@ void addSheetCommand(CommandLine& cli) {
                      [options] { return runSheet(*options); });
   addMeshArgument(cli, command, options->sheet.analysis.mesh_path)->required();
   addSheetFlags(cli, command, options->sheet, options->out_dir);
+  addExportPosesFlag(command, options->export_poses);
 }
 
 }  // namespace dk

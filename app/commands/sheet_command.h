@@ -15,6 +15,7 @@ namespace dk {
 struct SheetCommandOptions {
   SheetOptions sheet;             ///< the analysis and its figures
   std::filesystem::path out_dir;  ///< empty: defaultOutputDir(mesh)
+  std::string export_poses;       ///< --export-poses: the ranked poses as CSV (empty: none)
 };
 
 /// Registers -o (into `out_dir`), --size, --candidates, --up, --no-timings, --per-node and the

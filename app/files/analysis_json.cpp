@@ -91,7 +91,45 @@ json epsilonParametersJson(const Analysis& a) {
           {"zero_below", kEpsilonZero}};
 }
 
+json gripperParametersJson(const Analysis& a) {
+  if (!a.gripper) return nullptr;
+  const ParallelGripper& g = *a.gripper;
+  const ApproachOptions& o = a.approach;
+  const double to_input = 1.0 / a.normalization.scale;
+  return {
+      {"name", g.name},
+      {"units", "m"},
+      {"opening", {{"min", g.min_opening}, {"max", g.max_opening}}},
+      {"pad", {{"width", g.pad_width}, {"depth", g.pad_depth}}},
+      {"finger",
+       {{"width", g.finger_width}, {"thickness", g.finger_thickness}, {"length", g.finger_length}}},
+      {"palm", {{"size", vec3Json(g.palm)}}},
+      {"margin", g.margin},
+      {"frame",
+       {{"tcp", vec3Json(g.tcp_B)},
+        {"closing", vec3Json(g.closing_B)},
+        {"approach", vec3Json(g.approach_B)}}},
+      {"approach_steps", o.steps},
+      {"approach_from", o.from.squaredNorm() > 0 ? vec3Json(o.from) : json(nullptr)},
+      {"approach_cone_degrees", o.from.squaredNorm() > 0 ? json(o.cone_degrees) : json(nullptr)},
+      {"clearance_cap", o.clearance_cap * to_input},
+      {"contact_tolerance", o.contact_tolerance * to_input},
+      {"inside_test", o.closed}};
+}
+
 }  // namespace
+
+json poseJson(const Eigen::Matrix4d& T) {
+  json rows = json::array();
+  for (int r = 0; r < 4; ++r) rows.push_back({T(r, 0), T(r, 1), T(r, 2), T(r, 3)});
+  return rows;
+}
+
+Eigen::Matrix4d poseToInput(const Analysis& a, const Eigen::Matrix4d& pose_unit) {
+  Eigen::Matrix4d T = pose_unit;
+  T.block<3, 1>(0, 3) = a.normalization.toInput(pose_unit.block<3, 1>(0, 3));
+  return T;
+}
 
 json parametersToJson(const Analysis& a) {
   const GraspOptions& g = a.grasp_options;
@@ -126,7 +164,11 @@ json parametersToJson(const Analysis& a) {
            a.grasps.surface.computed ? json(a.grasps.surface.disc_radius) : json(nullptr)},
           {"kernel_normal_for_angles", "normal_refined"},
           {"epsilon", epsilonParametersJson(a)},
-          {"units", "input for positions and widths; unit frame for lambda and rho"}};
+          {"units", "input for positions and widths; unit frame for lambda and rho"},
+          {"length_units", a.gripper ? json(unitsName(a.units)) : json(nullptr)},
+          {"length_units_guessed", a.gripper ? json(a.units_guessed) : json(nullptr)},
+          {"metres_per_unit", a.gripper ? json(a.metres_per_unit) : json(nullptr)},
+          {"gripper", gripperParametersJson(a)}};
 }
 
 json pairQualityToJson(const PairQuality& quality) {
@@ -180,24 +222,45 @@ void addBothChoices(const Analysis& a, const Grasp& g, json& features) {
   features["alpha_surface"] = s.surface.computed ? json(alpha(s.surface.normals)) : json(nullptr);
 }
 
+// The gripper's pose of a grasp (docs/gripper.md), input frame and units; nulls without one.
+void addPose(const Analysis& a, const Grasp& g, json& out) {
+  const auto approach = a.approaches.find({g.p, g.q});
+  if (!a.gripper || approach == a.approaches.end() || !approach->second.found()) {
+    for (const char* key :
+         {"pose", "base_pose", "opening", "approach", "collision_free", "clearance"})
+      out[key] = nullptr;
+    return;
+  }
+  const GraspApproach& ap = approach->second;
+  const Eigen::Matrix4d pose = poseToInput(a, ap.pose);
+  out["pose"] = poseJson(pose);
+  out["base_pose"] = poseJson(basePose(a.gripper->scaled(a.unitsPerMetre()), pose));
+  out["opening"] = a.normalization.lengthToInput(ap.opening);
+  out["approach"] = vec3Json(pose.block<3, 1>(0, 2));
+  out["collision_free"] = true;
+  out["clearance"] = a.normalization.lengthToInput(ap.clearance);
+}
+
 json graspJson(const Analysis& a, const Grasp& g, int rank) {
   const GraspField& f = a.grasps.field;
   const Eigen::Vector3d p = f.positions.row(g.p), q = f.positions.row(g.q);
   const auto epsilon = a.epsilon.find({g.p, g.q});
   json quality = pairQualityToJson(g.quality);
   addBothChoices(a, g, quality["features"]);
-  return {{"rank", rank},
-          {"quality", g.quality.quality},
-          {"epsilon", epsilon != a.epsilon.end() ? number(epsilon->second) : json(nullptr)},
-          {"p", vec3Json(a.normalization.toInput(p))},
-          {"q", vec3Json(a.normalization.toInput(q))},
-          {"normal_p", vec3Json(f.normals.row(g.p).transpose())},
-          {"normal_q", vec3Json(f.normals.row(g.q).transpose())},
-          {"nodes", {g.p, g.q}},
-          {"kernels", {f.kernel[g.p], f.kernel[g.q]}},
-          {"width", a.normalization.lengthToInput((q - p).norm())},
-          {"features", std::move(quality["features"])},
-          {"factors", std::move(quality["factors"])}};
+  json out = {{"rank", rank},
+              {"quality", g.quality.quality},
+              {"epsilon", epsilon != a.epsilon.end() ? number(epsilon->second) : json(nullptr)},
+              {"p", vec3Json(a.normalization.toInput(p))},
+              {"q", vec3Json(a.normalization.toInput(q))},
+              {"normal_p", vec3Json(f.normals.row(g.p).transpose())},
+              {"normal_q", vec3Json(f.normals.row(g.q).transpose())},
+              {"nodes", {g.p, g.q}},
+              {"kernels", {f.kernel[g.p], f.kernel[g.q]}},
+              {"width", a.normalization.lengthToInput((q - p).norm())},
+              {"features", std::move(quality["features"])},
+              {"factors", std::move(quality["factors"])}};
+  addPose(a, g, out);
+  return out;
 }
 
 json graspsJson(const Analysis& a, const std::vector<Grasp>& grasps) {
@@ -213,21 +276,35 @@ json searchJson(const Analysis& a) {
   const auto pair_level = [&](long long count) {
     return r.pair_level ? json(count) : json(nullptr);
   };
-  const json rejected_by = {{"bridging", r.bridging},
-                            {"sigma", r.sigma},
-                            {"rho", r.rho},
-                            {"tau", pair_level(r.tau)},
-                            {"lambda", pair_level(r.lambda)},
-                            {"width", pair_level(r.width)},
-                            {"underflow", pair_level(r.underflow)},
-                            {"fingers", nullptr},
-                            {"passed", pair_level(r.passed)}};
+  json rejected_by = {{"bridging", r.bridging},
+                      {"sigma", r.sigma},
+                      {"rho", r.rho},
+                      {"tau", pair_level(r.tau)},
+                      {"lambda", pair_level(r.lambda)},
+                      {"width", pair_level(r.width)},
+                      {"underflow", pair_level(r.underflow)},
+                      {"fingers", nullptr},
+                      {"passed", pair_level(r.passed)}};
+  json gripper = nullptr;
+  if (a.gripper) {
+    const GripperRejections& gr = a.gripper_rejections;
+    gripper = {{"checked", gr.checked}, {"note", "pairs that could enter a list, each once"}};
+    for (GraspRejection reason :
+         {GraspRejection::kOpening, GraspRejection::kApproach, GraspRejection::kFingers,
+          GraspRejection::kSweep, GraspRejection::kPalm}) {
+      const auto count = gr.by_reason.find(reason);
+      const long long n = count == gr.by_reason.end() ? 0 : count->second;
+      rejected_by[graspRejectionName(reason)] = n;
+      gripper[graspRejectionName(reason)] = n;
+    }
+  }
   return {{"pairs_total", s.pairs_total},
           {"pairs_evaluated", s.pairs_evaluated},
           {"pairs_tested", s.pairs_tested},
           {"cluster_pairs", s.cluster_pairs},
           {"exhaustive", s.exhaustive},
           {"rejected_by", rejected_by},
+          {"gripper", gripper},
           {"ms", a.timings_ms.at("search")},
           {"evaluated_fraction",
            s.pairs_total > 0 ? static_cast<double>(s.pairs_evaluated) / s.pairs_total : 0.0}};

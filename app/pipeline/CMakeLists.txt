@@ -2,5 +2,5 @@
 # it: scores of pairs from elsewhere, the evaluation against ground truth.
 dkgrasp_add_stage(dkgrasp_pipeline
   PUBLIC dkgrasp_core
-  PRIVATE OpenMP::OpenMP_CXX
+  PRIVATE OpenMP::OpenMP_CXX nlohmann_json::nlohmann_json
   PRECOMPILE ${DKGRASP_APP_PRECOMPILE})

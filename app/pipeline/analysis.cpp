@@ -1,6 +1,7 @@
 #include "app/pipeline/analysis.h"
 
 #include <algorithm>
+#include <optional>
 #include <string>
 #include <utility>
 
@@ -83,11 +84,49 @@ std::map<std::pair<int, int>, double> outputEpsilons(const Analysis& a) {
   return by_pair;
 }
 
-// The warning for an empty grasp list: the cause the pair counts name (pair_rejections.h).
-std::string emptyGraspListWarning(const GraspOptions& options, const PairRejections& rejections) {
-  return emptyListCause(rejections, options.contact.rho == RhoSource::kWaveFronts,
-                        options.gripper.width > 0) +
-         ": the grasp list is empty";
+// The warning for an empty grasp list: the cause the pair counts name (pair_rejections.h), or
+// the gripper's reasons when every pair that passed the other checks met the gripper.
+std::string emptyGraspListWarning(const Analysis& a) {
+  const GraspOptions& options = a.grasp_options;
+  const PairRejections& rejections = a.grasps.rejections;
+  const bool wave_fronts = options.contact.rho == RhoSource::kWaveFronts;
+  if (!a.gripper)
+    return emptyListCause(rejections, wave_fronts, options.gripper.width > 0) +
+           ": the grasp list is empty";
+  const std::string opening = "the " + a.gripper->name + " gripper's opening (" +
+                              significantDigits(a.gripper->max_opening) + " m)";
+  if (rejections.passed == 0)
+    return emptyListCause(rejections, wave_fronts, true, opening) + ": the grasp list is empty";
+  std::string reasons;
+  for (const auto& [reason, count] : a.gripper_rejections.by_reason)
+    reasons += (reasons.empty() ? "" : ", ") + std::string(graspRejectionName(reason)) + " " +
+               std::to_string(count);
+  return "the " + a.gripper->name + " gripper has no collision-free approach at any of the " +
+         std::to_string(rejections.passed) + " pairs that pass every other check (" + reasons +
+         "): the grasp list is empty";
+}
+
+double boundingDiagonal(const TriangleMesh& mesh) {
+  if (mesh.vertexCount() == 0) return 0.0;
+  return (mesh.vertices.colwise().maxCoeff() - mesh.vertices.colwise().minCoeff()).norm();
+}
+
+// The gripper and the units of the mesh (docs/gripper.md); a guess is always a warning.
+void chooseGripper(const AnalysisOptions& options, Analysis& a) {
+  a.gripper = resolveGripper(options.gripper);
+  if (!a.gripper) return;
+  a.units = options.units;
+  if (a.units == LengthUnits::kAuto) {
+    const double diagonal = boundingDiagonal(a.mesh_input);
+    a.units = guessUnits(diagonal);
+    a.units_guessed = true;
+    a.warnings.push_back("units: --units auto took the mesh to be in " +
+                         std::string(unitsName(a.units)) + " (its bounding-box diagonal is " +
+                         significantDigits(diagonal) + "; auto reads up to " +
+                         significantDigits(kAutoMetresUpTo) +
+                         " as metres, more as millimetres): give --units to be sure");
+  }
+  a.metres_per_unit = metresPer(a.units);
 }
 
 }  // namespace
@@ -98,6 +137,20 @@ void validate(const AnalysisOptions& o) {
   validate(o.model);
   validate(o.grasp);
   validate(o.epsilon);
+  if (resolveGripper(o.gripper) && o.grasp.gripper.width > 0)
+    throw OptionError("gripper",
+                      "cannot be combined with grasp.gripper.width (the finger boxes "
+                      "of --finger-width); give one of them");
+  if (o.approach.steps < 1 || o.approach.steps > 3600)
+    throw OptionError("approach.steps",
+                      "must be in 1..3600, got " + std::to_string(o.approach.steps));
+  if (!(o.approach.cone_degrees > 0.0 && o.approach.cone_degrees <= 180.0))
+    throw OptionError("approach.cone_degrees",
+                      "must be in (0, 180], got " + significantDigits(o.approach.cone_degrees));
+  if (!o.approach.from.allFinite())
+    throw OptionError("approach.from", "must be three finite numbers");
+  if (!(o.approach.clearance_cap >= 0.0 && o.approach.clearance_cap <= 1.0))
+    throw OptionError("approach.clearance_cap", "must be in [0, 1] m");
   if (o.epsilon_kernel_pairs < 0 || o.epsilon_kernel_pairs > 1000000)
     throw OptionError("epsilon_kernel_pairs",
                       "must be in 0..1000000, got " + std::to_string(o.epsilon_kernel_pairs));
@@ -140,8 +193,20 @@ Analysis analyze(const AnalysisOptions& options, const StageObserver& observer) 
     return coneCurvature(m.wave_fronts, m.positions(), m.normals, options.model.max_cone_order);
   });
 
-  // The grasps (spec §6, §8, §9).
+  // The grasps (spec §6, §8, §9), and the gripper that checks them (docs/gripper.md).
   a.grasp_options = inUnitFrame(options.grasp, a.normalization.scale);
+  chooseGripper(options, a);
+  std::optional<ApproachSearch> approach;
+  if (a.gripper) {
+    const double unit_per_metre = a.normalization.scale / a.metres_per_unit;
+    const ParallelGripper hand = a.gripper->scaled(unit_per_metre);
+    a.grasp_options.search.max_width = std::min(a.grasp_options.search.max_width, hand.max_opening);
+    a.approach = options.approach;
+    a.approach.clearance_cap *= unit_per_metre;
+    a.approach.contact_tolerance = 0.25 * m.fit.quality.spacing_mean;
+    a.approach.closed = a.topology.watertight;
+    approach.emplace(surface, hand, a.approach);
+  }
   const GraspOptions& g = a.grasp_options;
   GraspSynthesis& s = a.grasps;
   s.snr = stage("kernels", [&] { return computeDirectionKernels(m.sphere, m.normals, g.kernels); });
@@ -157,15 +222,31 @@ Analysis analyze(const AnalysisOptions& options, const StageObserver& observer) 
     });
   s.field = stage("features", [&] { return graspField(m, s.snr, s.safety, s.surface, g.contact); });
   const GripperClearance clearance(surface, g.gripper);
-  s.search = stage("search", [&] {
-    return searchGrasps(s.field, g.quality, g.search, gripperFilter(clearance, g.gripper, s.field));
-  });
+  PairFilter filter = gripperFilter(clearance, g.gripper, s.field);
+  double approach_ms = 0.0;
+  if (approach)  // each pair once: the two strategies may offer the same pair
+    filter = [&](int p, int q) {
+      auto found = a.approaches.find({p, q});
+      if (found == a.approaches.end()) {
+        const Stopwatch clock;
+        found = a.approaches
+                    .emplace(std::pair{p, q}, approach->find(s.field.positions.row(p).transpose(),
+                                                             s.field.positions.row(q).transpose()))
+                    .first;
+        approach_ms += clock.ms();
+        ++a.gripper_rejections.checked;
+        if (!found->second.found()) ++a.gripper_rejections.by_reason[found->second.rejection];
+      }
+      return found->second.found();
+    };
+  s.search = stage("search", [&] { return searchGrasps(s.field, g.quality, g.search, filter); });
+  if (approach) a.timings_ms["approach"] = approach_ms;
   // Why pairs were rejected, pair by pair only when the list is empty and the warning must
   // name the cause: walking the pairs no bound settles costs seconds at L = 5 on a box.
   s.rejections = stage("rejections", [&] {
     return countPairRejections(s.field, g.quality, g.search, s.search.top.empty());
   });
-  if (s.search.top.empty()) a.warnings.push_back(emptyGraspListWarning(g, s.rejections));
+  if (s.search.top.empty()) a.warnings.push_back(emptyGraspListWarning(a));
 
   // Ferrari–Canny ε of the output grasps, on S (docs/grasp-quality.md).
   a.epsilon_options = options.epsilon;

@@ -6,9 +6,12 @@
 #include <functional>
 #include <map>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
+#include "app/pipeline/gripper_choice.h"
+#include "core/grasp/grasp_approach.h"
 #include "core/grasp/grasp_synthesis.h"
 #include "core/io/mesh_loading.h"
 #include "core/mesh/mesh_topology.h"
@@ -34,6 +37,19 @@ struct AnalysisOptions {
   /// surface ρ nearly every kernel pair holds grasps (2009 on the open bunny at L = 3), and ε
   /// of all of them took seconds.
   int epsilon_kernel_pairs = 50;
+  /// The gripper that checks every pair that could enter a list (docs/gripper.md): "none"
+  /// (contacts only, the paper's), a built-in name (builtinGripperNames) or a JSON file.
+  std::string gripper = "none";
+  LengthUnits units = LengthUnits::kAuto;  ///< the mesh's length unit (the gripper's are metres)
+  /// The approach search; its clearance_cap is in metres here, contact_tolerance is set from
+  /// the node spacing and closed from the mesh's topology.
+  ApproachOptions approach;
+};
+
+/// What the gripper did to the pairs it checked (each pair once), by reason.
+struct GripperRejections {
+  long long checked = 0;  ///< pairs the gripper looked at (those that could enter a list)
+  std::map<GraspRejection, long long> by_reason;  ///< rejected pairs by reason
 };
 
 /// The results of one object's analysis. Frames: `mesh_input` in the input's own coordinates
@@ -64,6 +80,17 @@ struct Analysis {
   /// p < q. Only these pairs: ε is never part of the search.
   std::map<std::pair<int, int>, double> epsilon;
   std::map<std::string, double> timings_ms;  ///< each stage's wall time by name, and "total"
+  /// The gripper as described (metres); empty for --gripper none.
+  std::optional<ParallelGripper> gripper;
+  LengthUnits units = LengthUnits::kAuto;  ///< as used (never kAuto once a gripper is on)
+  bool units_guessed = false;              ///< --units auto chose `units`
+  double metres_per_unit = 0.0;            ///< metresPer(units); 0 without a gripper
+  ApproachOptions approach;                ///< as used, unit frame
+  /// The approach of every pair the gripper checked, unit frame, by nodes (p, q), p < q.
+  std::map<std::pair<int, int>, GraspApproach> approaches;
+  GripperRejections gripper_rejections;  ///< the same pairs by outcome
+  /// Input lengths per metre (1 / metres_per_unit); 0 without a gripper.
+  double unitsPerMetre() const { return metres_per_unit > 0 ? 1.0 / metres_per_unit : 0.0; }
 };
 
 /// Called after each stage of the analysis with the stage's name (as in timings_ms), e.g. to

@@ -104,45 +104,37 @@ bool ApproachSearch::inside(const Eigen::Vector3d& point) const {
   return crossings % 2 == 1;
 }
 
-GraspApproach ApproachSearch::find(const Eigen::Vector3d& p, const Eigen::Vector3d& q) const {
-  const ParallelGripper& g = gripper_;
-  GraspApproach best;
-  const double width = (q - p).norm();
-  if (!(width > 0.0) || width > g.max_opening || width < g.min_opening) {
-    best.rejection = GraspRejection::kOpening;
-    return best;
-  }
-  const double opening = std::min(width + 2.0 * g.margin, g.max_opening);
-  const Eigen::Vector3d x = (q - p) / width, centre = 0.5 * (p + q);
+std::vector<Eigen::Vector3d> approachDirections(const Eigen::Vector3d& x,
+                                                const ApproachOptions& options) {
   const Eigen::Vector3d helper =
       std::abs(x.x()) < 0.9 ? Eigen::Vector3d::UnitX() : Eigen::Vector3d::UnitY();
   const Eigen::Vector3d e1 = x.cross(helper).normalized(), e2 = x.cross(e1);
-
-  // The approaches, z of G: the one nearest to --approach-from first, then every step.
+  // The one nearest to --approach-from first, then every step.
   std::vector<Eigen::Vector3d> approaches;
-  const bool coned = options_.from.squaredNorm() > 0.0;
-  const Eigen::Vector3d from = coned ? options_.from.normalized() : Eigen::Vector3d::Zero();
+  const bool coned = options.from.squaredNorm() > 0.0;
+  const Eigen::Vector3d from = coned ? options.from.normalized() : Eigen::Vector3d::Zero();
   if (coned) {
     const Eigen::Vector3d towards = -(from - from.dot(x) * x);
     if (towards.norm() > 1e-9) approaches.push_back(towards.normalized());
   }
-  for (int k = 0; k < options_.steps; ++k) {
-    const double phi = 2.0 * std::numbers::pi * k / options_.steps;
+  for (int k = 0; k < options.steps; ++k) {
+    const double phi = 2.0 * std::numbers::pi * k / options.steps;
     approaches.push_back(std::cos(phi) * e1 + std::sin(phi) * e2);
   }
   if (coned) {
-    const double cone = options_.cone_degrees * std::numbers::pi / 180.0 + 1e-9;
+    const double cone = options.cone_degrees * std::numbers::pi / 180.0 + 1e-9;
     std::erase_if(approaches, [&](const Eigen::Vector3d& z) { return angle(-z, from) > cone; });
   }
-  best.approaches_tried = static_cast<int>(approaches.size());
-  if (approaches.empty()) {
-    best.rejection = GraspRejection::kApproach;
-    return best;
-  }
+  return approaches;
+}
 
-  // Boxes in G: the fingers, the palm, and each pad's sweep from open to its contact, which
-  // stops short where a pad tilted against the surface would touch first.
-  const std::array<AxisBox, 3> parts = gripperBoxes(g, opening);
+std::vector<AxisBox> ApproachSearch::padSweeps(const Eigen::Vector3d& p, const Eigen::Vector3d& q,
+                                               double opening) const {
+  // Each pad's sweep from open to its contact (in G) stops short where a pad tilted against
+  // the surface would touch first.
+  const ParallelGripper& g = gripper_;
+  const double width = (q - p).norm();
+  const Eigen::Vector3d x = (q - p) / width;
   const double pad_radius = 0.5 * std::hypot(g.pad_width, g.pad_depth);
   std::array<double, 2> standoff{};
   for (int side = 0; side < 2; ++side) {
@@ -159,6 +151,29 @@ GraspApproach ApproachSearch::find(const Eigen::Vector3d& p, const Eigen::Vector
         {{-0.5 * opening, -pad_y, -pad_z}, {-0.5 * width - standoff[0], pad_y, pad_z}});
   if (0.5 * width + standoff[1] < 0.5 * opening)
     sweeps.push_back({{0.5 * width + standoff[1], -pad_y, -pad_z}, {0.5 * opening, pad_y, pad_z}});
+  return sweeps;
+}
+
+GraspApproach ApproachSearch::find(const Eigen::Vector3d& p, const Eigen::Vector3d& q) const {
+  const ParallelGripper& g = gripper_;
+  GraspApproach best;
+  const double width = (q - p).norm();
+  if (!(width > 0.0) || width > g.max_opening || width < g.min_opening) {
+    best.rejection = GraspRejection::kOpening;
+    return best;
+  }
+  const double opening = std::min(width + 2.0 * g.margin, g.max_opening);
+  const Eigen::Vector3d x = (q - p) / width, centre = 0.5 * (p + q);
+
+  const std::vector<Eigen::Vector3d> approaches = approachDirections(x, options_);
+  best.approaches_tried = static_cast<int>(approaches.size());
+  if (approaches.empty()) {
+    best.rejection = GraspRejection::kApproach;
+    return best;
+  }
+
+  const std::array<AxisBox, 3> parts = gripperBoxes(g, opening);
+  const std::vector<AxisBox> sweeps = padSweeps(p, q, opening);
 
   // Each part's triangles come from the box tree, posed, within the clearance cap.
   const double cap = options_.clearance_cap;

@@ -51,6 +51,12 @@ struct GraspApproach {
   bool found() const { return rejection == GraspRejection::kNone; }
 };
 
+/// The approach directions (z of G, unit, perpendicular to the unit closing axis x) tried for
+/// a pair: every 360°/steps from a fixed reference, after the one nearest to options.from
+/// when that is set, and only those within its cone.
+std::vector<Eigen::Vector3d> approachDirections(const Eigen::Vector3d& x,
+                                                const ApproachOptions& options);
+
 /// What collides of a gripper at a given pose.
 struct PoseCollision {
   bool finger_p = false, finger_q = false, palm = false;  ///< each part intersects the mesh
@@ -79,6 +85,8 @@ class ApproachSearch {
   const ApproachOptions& options() const { return options_; }
 
  private:
+  std::vector<AxisBox> padSweeps(const Eigen::Vector3d& p, const Eigen::Vector3d& q,
+                                 double opening) const;
   const SurfaceQuery& surface_;
   TriangleBoxTree tree_;  // over surface_'s mesh: which triangles a posed box may meet
   ParallelGripper gripper_;

@@ -132,7 +132,8 @@ long long pairsCounted(const PairRejections& r) {
   return r.bridging + r.sigma + r.rho + r.tau + r.lambda + r.width + r.underflow + r.passed;
 }
 
-std::string emptyListCause(const PairRejections& r, bool wave_front_rho, bool fingers) {
+std::string emptyListCause(const PairRejections& r, bool wave_front_rho, bool fingers,
+                           const std::string& opening) {
   const long long eligible_pairs = pairsCounted(r) - r.bridging;
   const long long across = eligible_pairs - r.sigma;
   const long long with_rho = across - r.rho;
@@ -153,7 +154,7 @@ std::string emptyListCause(const PairRejections& r, bool wave_front_rho, bool fi
            "for " +
            of(r.tau, with_rho) + "; try a larger --mu)";
   if (r.passed == 0)
-    return "every pair that faces within the friction cone is wider than --max-opening (" +
+    return "every pair that faces within the friction cone is wider than " + opening + " (" +
            of(r.width, facing) + ")";
   return fingers ? "the finger boxes collide at every one of the " + std::to_string(r.passed) +
                        " pairs that pass every other check"

@@ -38,6 +38,8 @@ PairRejections countPairRejections(const GraspField& field, const QualityOptions
 /// Why the grasp list is empty, as a clause: the check that removed the last pairs, with what
 /// to try. `wave_front_rho`: ρ is the paper's (suggest --rho surface when ρ is the cause);
 /// `fingers`: the finger check ran (the cause when pairs passed every other check).
-std::string emptyListCause(const PairRejections& rejections, bool wave_front_rho, bool fingers);
+/// `opening` names the opening limit in the message (the gripper's, when one is on).
+std::string emptyListCause(const PairRejections& rejections, bool wave_front_rho, bool fingers,
+                           const std::string& opening = "--max-opening");
 
 }  // namespace dk

@@ -179,3 +179,50 @@ TEST_F(CliErrorsTest, OutputFolderThatIsAFileIsAnOutputError) {
 
 }  // namespace
 }  // namespace dk
+
+namespace dk {
+namespace {
+
+TEST_F(CliErrorsTest, UnknownGripper) {
+  expectUsageError({"analyze", kBox, "-o", dir_.string(), "--gripper", "franka"},
+                   "--gripper must be none, a built-in (panda, robotiq-2f85, generic) or a "
+                   "gripper JSON file; got 'franka'");
+  expectUsageError({"score", kBox, "-o", dir_.string(), "--poses", "p.csv", "--gripper", "x"},
+                   "--gripper");
+}
+
+TEST_F(CliErrorsTest, UnknownUnits) {
+  expectUsageError({"analyze", kBox, "-o", dir_.string(), "--units", "furlong"},
+                   "--units: must be one of auto, m, cm, mm, in; got 'furlong'");
+}
+
+TEST_F(CliErrorsTest, GripperFlagsThatCannotWork) {
+  expectUsageError({"analyze", kBox, "-o", dir_.string(), "--export-poses", "p.csv"},
+                   "--export-poses needs a gripper");
+  expectUsageError(
+      {"analyze", kBox, "-o", dir_.string(), "--gripper", "panda", "--finger-width", "1"},
+      "--gripper cannot be combined");
+  expectUsageError({"analyze", kBox, "-o", dir_.string(), "--approach-from", "0,1"},
+                   "--approach-from");
+  expectUsageError({"analyze", kBox, "-o", dir_.string(), "--approach-cone", "0"},
+                   "--approach-cone");
+  expectUsageError({"score", kBox, "-o", dir_.string()}, "exactly one of --pairs FILE and --poses");
+  expectUsageError({"score", kBox, "-o", dir_.string(), "--poses", "p.csv"},
+                   "score --poses needs a gripper");
+  expectUsageError({"score", kBox, "-o", dir_.string(), "--poses", "p.csv", "--gripper", "panda",
+                    "--pose-convention", "graspit"},
+                   "--pose-convention");
+}
+
+TEST_F(CliErrorsTest, ABadGripperFileIsBadInputNamingTheFile) {
+  const fs::path file = root_ / "gripper.json";
+  std::ofstream(file) << R"({"schema": "dkgrasp.gripper/1", "opening": {"max": -1}})";
+  const Outcome r = run({"analyze", kBox, "-o", dir_.string(), "--gripper", file.string()});
+  EXPECT_EQ(r.code(), kExitBadInput) << r.err;
+  EXPECT_EQ(r.errLines(), 1) << r.err;
+  EXPECT_NE(r.err.find(file.string() + ": pad is missing"), std::string::npos) << r.err;
+  EXPECT_FALSE(fs::exists(dir_));
+}
+
+}  // namespace
+}  // namespace dk
