@@ -3,7 +3,9 @@
 #include <algorithm>
 #include <cmath>
 #include <numbers>
+#include <optional>
 
+#include "core/grasp/grasp_approach.h"
 #include "core/grasp/gripper_clearance.h"
 #include "core/grasp/pair_rejections.h"
 #include "core/mesh/nearest_point.h"
@@ -61,6 +63,9 @@ std::vector<PairScore> scoreContactPairs(const Analysis& a, const std::vector<Co
   const bool surface_rho = a.patches_unit && a.grasp_options.contact.rho == RhoSource::kSurface;
   const GripperGeometry& gripper = a.grasp_options.gripper;
   const GripperClearance clearance(surface, gripper);
+  std::optional<ApproachSearch> hand;  // --gripper: the approach search the analysis ran
+  if (a.gripper)
+    hand.emplace(surface, a.gripper->scaled(a.normalization.scale / a.metres_per_unit), a.approach);
 #pragma omp parallel
   {
     PatchWorkspace workspace;  // one per thread; each pair's answer depends on it only
@@ -87,6 +92,10 @@ std::vector<PairScore> scoreContactPairs(const Analysis& a, const std::vector<Co
                                  a.grasp_options.search);
       if (s.rejected.empty() && gripper.width > 0.0 && !clearance.reachable(p, q))
         s.rejected = "fingers";
+      if (s.rejected.empty() && hand) {
+        const GraspApproach found = hand->find(p, q);
+        if (!found.found()) s.rejected = graspRejectionName(found.rejection);
+      }
       if (!s.rejected.empty()) s.quality.quality = 0.0;
       s.contact_p = surfaceContact(surface, p, q);
       s.contact_q = surfaceContact(surface, q, p);

@@ -184,6 +184,9 @@ TEST_F(ScoreCommand, AppliesTheSearchsOpeningAndFingerChecks) {
   EXPECT_EQ(too_wide["rejected"], "width");
   EXPECT_EQ(too_wide["quality"].get<double>(), 0.0);
   EXPECT_EQ(too_wide["factors"], wide_enough["factors"]);  // the factors stay as measured
+  // The panda's 80 mm opening holds the 25 mm cube, not a 25 m one.
+  EXPECT_TRUE(scorePair(kBox, {"--gripper", "panda", "--units", "mm"})["rejected"].is_null());
+  EXPECT_EQ(scorePair(kBox, {"--gripper", "panda", "--units", "m"})["rejected"], "width");
 
   // A grasp across the spool's core that thin fingers reach.
   const fs::path spool = fs::path(DKGRASP_TEST_DATA) / "spool.off";

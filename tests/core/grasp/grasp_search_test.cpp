@@ -4,6 +4,7 @@
 
 #include <algorithm>
 
+#include "core/grasp/grasp_approach.h"
 #include "core/grasp/grasp_synthesis.h"
 #include "core/grasp/strongest_kernel_pairs.h"
 #include "core/util/errors.h"
@@ -80,6 +81,24 @@ TEST_P(BruteForceEquality, BothStrategiesEqualTheBruteForce) {
   SearchOptions capped;
   capped.kernel_pairs = 2;  // strategy 2 stops after the two strongest that hold a grasp
   expectSameSearch(field, {}, capped, what + " two kernel pairs");
+
+  // The gripper check as the pipeline runs it: the panda on the object taken to be 0.1 m in
+  // radius (10 unit lengths per metre), its opening as the width limit.
+  ApproachOptions approach;
+  approach.contact_tolerance = 0.25 * object.model.fit.quality.spacing_mean;
+  approach.clearance_cap = 0.2;
+  const ApproachSearch hand(*object.surface, builtinGripper("panda")->scaled(10.0), approach);
+  long long rejected = 0;
+  const PairFilter gripper = [&](int p, int q) {
+    const bool found =
+        hand.find(field.positions.row(p).transpose(), field.positions.row(q).transpose()).found();
+    rejected += !found;
+    return found;
+  };
+  SearchOptions with_gripper;
+  with_gripper.max_width = 0.08 * 10.0;
+  expectSameSearch(field, {}, with_gripper, what + " gripper", gripper);
+  RecordProperty("gripper_rejections", std::to_string(rejected));
 }
 
 // The cap on strategy 2's list keeps exactly the strongest kernel pairs that hold a grasp (the
