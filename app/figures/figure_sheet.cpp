@@ -11,6 +11,7 @@
 
 #include "app/figures/figure_cameras.h"
 #include "app/figures/figure_text.h"
+#include "app/figures/fit_truth.h"
 #include "app/figures/object_display.h"
 #include "app/figures/sheet_panels.h"
 #include "app/files/output_files.h"
@@ -133,8 +134,8 @@ cv::Mat FigureRenderer::renderView(const PanelView& view, int w, int h, double t
   style.v_align = render::VAlign::kTop;
   const render::Camera camera = fitCamera(view.camera, view.fit_points, w, h);
   cv::Mat image = renderer_->render(view.scene, camera, w, h);
-  const int marker = std::max(4, static_cast<int>(std::lround(0.011 * std::min(w, h))));
   for (const SceneMarker& m : view.markers) {
+    const int marker = std::max(3, static_cast<int>(std::lround(0.011 * m.scale * std::min(w, h))));
     const render::ScreenPoint s = camera.project(m.p_unit, w, h);
     if (s.depth <= 0) continue;
     // Fixed-point centre (4 fractional bits) so that the disc sits where the point falls.
@@ -301,6 +302,7 @@ std::vector<std::string> sheetHeader(const Analysis& a, bool timings) {
                        std::to_string(a.model.nodeCount()) + " nodes \u00b7 " + fit + " \u00b7 " +
                        std::to_string(a.grasps.snr.kernels.size()) + " kernels";
   lines.push_back(counts);
+  lines.push_back("fit: " + fitTruthText(fitTruth(a)));
   std::string best =
       a.grasps.search.top.empty()
           ? std::string("no grasp")

@@ -8,7 +8,9 @@ using render::Rgb;
 
 Rgb contactColor() { return Rgb(0.92f, 0.02f, 0.02f); }
 Rgb foldedColor() { return Rgb(0.9f, 0.0f, 0.9f); }
-Rgb bridgingColor() { return Rgb(1.0f, 0.55f, 0.0f); }
+// Red-orange: a hue viridis (02-model's map) never takes, so a bridge cannot pass for a large
+// distance.
+Rgb bridgingColor() { return Rgb(1.0f, 0.2f, 0.0f); }
 Rgb objectColor() { return Rgb(0.86f, 0.87f, 0.9f); }
 Rgb uncoveredColor() { return Rgb(0.93f, 0.93f, 0.93f); }
 

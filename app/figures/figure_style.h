@@ -11,7 +11,7 @@ namespace dk {
 
 render::Rgb contactColor();    ///< contact spheres P and Q (saturated red)
 render::Rgb foldedColor();     ///< folded TR nodes (magenta)
-render::Rgb bridgingColor();   ///< bridging TR nodes (orange)
+render::Rgb bridgingColor();   ///< bridging TR nodes and their cells (red-orange)
 render::Rgb objectColor();     ///< the object where nothing is mapped onto it
 render::Rgb uncoveredColor();  ///< object parts TR does not reach (pale grey)
 

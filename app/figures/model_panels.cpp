@@ -7,8 +7,10 @@
 #include "app/figures/figure_cameras.h"
 #include "app/figures/figure_style.h"
 #include "app/figures/figure_text.h"
+#include "app/figures/fit_truth.h"
 #include "app/figures/node_scalars.h"
 #include "app/figures/sheet_panels.h"
+#include "render/scene/colormaps.h"
 
 namespace dk {
 
@@ -66,58 +68,101 @@ Panel inputPanel(const Analysis& a, const ObjectDisplay& d) {
   return panel;
 }
 
+namespace {
+
+// The colour bar of 02-model: S's distance to TR in input units, read in node spacings too;
+// it tops out at the farthest vertex, but never below half a spacing, so that a good fit (a
+// sphere's sag between nodes) stays at the dark end instead of stretching over the map.
+render::ColorBarOptions truncationBar(const Analysis& a, const ObjectDisplay& d) {
+  const double spacing = nodeSpacing(a);
+  const double farthest =
+      d.vertex_model_distance.size() > 0 ? d.vertex_model_distance.maxCoeff() : 0.0;
+  render::ColorBarOptions bar;
+  bar.colormap = render::Colormap::kViridis;
+  bar.range = {0.0, a.normalization.lengthToInput(std::max(farthest, 0.5 * spacing))};
+  bar.label = "S to TR";  // the notes give the units: input units (node spacings)
+  bar.second_scale = 1.0 / a.normalization.lengthToInput(spacing);
+  bar.second_unit = " sp";
+  return bar;
+}
+
+}  // namespace
+
 Panel modelPanel(const Analysis& a, const ObjectDisplay& d) {
   Panel panel;
   panel.name = "02-model";
-  panel.title = "Model TR: TI imploded onto the object (Fig. 3)";
+  panel.title = "Model TR over S: where TR misses S (Fig. 3)";
   const MwsModel& model = a.model;
   const FitQuality& q = model.fit.quality;
   const int n = model.nodeCount();
-  const TriangleMesh tr = triangulatePatches(model.sphere, model.positions());
-  // TR's vertices are its nodes: the node values colour them directly, without carrying.
-  NodeScalar fit = fitDistanceScalar(a);
-  fit.color_bar.label = "fit distance";  // the unit is in the notes
-  render::Mesh mesh;
-  mesh.vertices = tr.vertices;
-  mesh.triangles = tr.triangles;
-  mesh.vertex_colors = mapThroughBar(fit.node_values, fit.color_bar);
-  PanelView view;
-  view.scene.meshes.push_back(std::move(mesh));
-  // The 3-connected graph: each node to its three neighbours.
-  const double width = std::clamp(1.6 * std::sqrt(1280.0 / n), 0.5, 1.6);
+  // S, not TR, carries the colour: every node lies on S (its distance is ~1e-16), so only S's
+  // distance to TR shows the parts the model cut off.
+  const render::ColorBarOptions bar = truncationBar(a, d);
+  Eigen::VectorXd distance_input(d.vertex_model_distance.size());
+  for (Eigen::Index v = 0; v < distance_input.size(); ++v)
+    distance_input[v] = a.normalization.lengthToInput(d.vertex_model_distance[v]);
+  render::Mesh surface = d.mesh;
+  surface.vertex_colors = mapThroughBar(distance_input, bar);
+  PanelView view = objectView(d, std::move(surface));
+  // TR's 3-connected graph, lifted off S by a twentieth of a spacing along the node normals so
+  // that S does not hide the edges' chords where it bulges between nodes.
+  const double spacing = nodeSpacing(a);
+  const double width = std::clamp(1.6 * std::sqrt(1280.0 / std::max(n, 1)), 0.5, 1.6);
+  auto lifted = [&](int i) { return Vec3(nodePosition(a, i) + 0.05 * spacing * nodeNormal(a, i)); };
   for (int i = 0; i < n; ++i)
     for (int k = 0; k < 3; ++k) {
       const int j = model.sphere.neighbors(i, k);
       if (i < j) {
         render::Segment s;
-        s.a = nodePosition(a, i);
-        s.b = nodePosition(a, j);
+        s.a = lifted(i);
+        s.b = lifted(j);
         s.width = width;
         s.color = modelWireColor();
         view.scene.segments.push_back(s);
       }
     }
-  const double r = 0.4 * nodeSpacing(a);
-  for (int i = 0; i < n; ++i) {
-    if (model.fit.bridging[static_cast<size_t>(i)])
-      view.scene.spheres.push_back({nodePosition(a, i), r, bridgingColor()});
-    else if (model.fit.folded[static_cast<size_t>(i)])
-      view.scene.spheres.push_back({nodePosition(a, i), r, foldedColor()});
+  // Bridging cells: TR's triangles with two or more bridging corners, the membrane spanning the
+  // gap, in the bridging colour; every bridging node and folded node also as a marker, which
+  // stays in sight through S.
+  const auto bridging = [&](int i) { return model.fit.bridging[static_cast<size_t>(i)] != 0; };
+  if (q.bridging_nodes > 0 && n >= 3) {
+    const TriangleMesh tr = triangulatePatches(model.sphere, model.positions());
+    render::Mesh cells;
+    cells.vertices = tr.vertices;
+    std::vector<int> kept;
+    for (int t = 0; t < tr.triangleCount(); ++t) {
+      int corners = 0;
+      for (int c = 0; c < 3; ++c) corners += bridging(tr.triangles(t, c));
+      if (corners >= 2) kept.push_back(t);
+    }
+    cells.triangles.resize(static_cast<Eigen::Index>(kept.size()), 3);
+    for (size_t k = 0; k < kept.size(); ++k)
+      cells.triangles.row(static_cast<Eigen::Index>(k)) = tr.triangles.row(kept[k]);
+    cells.color = lighten(bridgingColor(), 0.35f);
+    cells.shading = render::Shading::kFlat;
+    if (!kept.empty()) view.scene.meshes.push_back(std::move(cells));
   }
-  view.camera = objectCamera(d);
-  view.fit_points = model.positions();
+  for (int i = 0; i < n; ++i) {
+    if (bridging(i))
+      view.markers.push_back({nodePosition(a, i), bridgingColor(), 0.6f});
+    else if (model.fit.folded[static_cast<size_t>(i)])
+      view.markers.push_back({nodePosition(a, i), foldedColor(), 0.6f});
+  }
   panel.views.push_back(std::move(view));
-  panel.color_bar = fit.color_bar;
-  panel.legend = {{foldedColor(), "folded: " + std::to_string(q.folded_nodes)},
-                  {bridgingColor(), "bridging: " + std::to_string(q.bridging_nodes)}};
+  panel.color_bar = bar;
+  panel.legend = {
+      {foldedColor(), "folded nodes: " + std::to_string(q.folded_nodes)},
+      {bridgingColor(), "bridging nodes and cells: " + std::to_string(q.bridging_nodes)},
+      {modelWireColor(), "TR's graph"}};
+  panel.notes.push_back(fitTruthText(fitTruth(a)));
   panel.notes.push_back(
-      std::to_string(n) + " nodes (level " + std::to_string(model.sphere.level) +
-      "), fit distance (node to S): mean " + significantText(q.mean_distance) + ", max " +
-      significantText(q.max_distance) +
-      " unit = " + significantText(a.normalization.lengthToInput(q.max_distance)) + " input units");
-  panel.notes.push_back("S to TR: mean " + significantText(q.coverage_mean) + ", max " +
-                        significantText(q.coverage_max) + " unit; spacing " +
-                        significantText(q.spacing_mean) + " \u00b1 " +
+      "S coloured by its distance to TR, in input units (node spacings, sp): mean " +
+      significantText(q.coverage_mean) + ", max " + significantText(q.coverage_max) +
+      " unit; 1 node spacing = " + significantText(a.normalization.lengthToInput(spacing)) +
+      " input units");
+  panel.notes.push_back(std::to_string(n) + " nodes (level " + std::to_string(model.sphere.level) +
+                        "); nodes to S: max " + significantText(q.max_distance) +
+                        " unit; spacing " + significantText(q.spacing_mean) + " \u00b1 " +
                         fixedText(100 * q.spacing_spread, 0) + "%");
   return panel;
 }

@@ -53,9 +53,10 @@ void frameObject(const TriangleMesh& mesh, ObjectDisplay& d) {
 void locateVerticesOnModel(const Analysis& a, ObjectDisplay& d) {
   const TriangleMesh tr = triangulatePatches(a.model.sphere, a.model.positions());
   const SurfaceQuery tr_surface(tr);
-  auto locate = [&](const Vec3& p, Eigen::Vector3i& nodes, Vec3& weights) {
+  auto locate = [&](const Vec3& p, Eigen::Vector3i& nodes, Vec3& weights, double& distance) {
     const ClosestPoint c = tr_surface.closestPoint(p);
     if (c.triangle < 0) return false;
+    distance = c.distance;
     nodes = tr.triangles.row(c.triangle).transpose();
     weights =
         barycentric(c.point, tr.vertices.row(nodes[0]).transpose(),
@@ -67,7 +68,7 @@ void locateVerticesOnModel(const Analysis& a, ObjectDisplay& d) {
   for (int v = 0; v < vertices; ++v) {
     Eigen::Vector3i nodes;
     Vec3 weights;
-    if (locate(d.mesh.vertices.row(v).transpose(), nodes, weights)) {
+    if (locate(d.mesh.vertices.row(v).transpose(), nodes, weights, d.vertex_model_distance[v])) {
       d.vertex_nodes.row(v) = nodes.transpose();
       d.vertex_weights.row(v) = weights.transpose();
     }
@@ -121,6 +122,7 @@ ObjectDisplay prepareObjectDisplay(const Analysis& a, const ViewAxes& axes) {
   d.vertex_nodes.setZero(vertices, 3);
   d.vertex_weights.setZero(vertices, 3);
   d.face_node.assign(static_cast<size_t>(faces), -1);
+  d.vertex_model_distance.setZero(vertices);
   if (a.model.nodeCount() < 3) return d;
   locateVerticesOnModel(a, d);
   assignFaceNodes(d);

@@ -24,6 +24,9 @@ struct ObjectDisplay {
   /// Per mesh triangle: its nearest TR node (the largest weight summed over its corners), -1
   /// where TR covers none of its corners.
   std::vector<int> face_node;
+  /// Per mesh vertex: its distance to TR's surface (unit frame), however far: where it is large
+  /// the model truncates the object (02-model colours S by it).
+  Eigen::VectorXd vertex_model_distance;
   double cover_distance = 0.0;   ///< unit frame
   int uncovered_faces = 0;       ///< display triangles TR does not cover
   render::BoundingSphere frame;  ///< encloses the object, unit frame: every object view frames it

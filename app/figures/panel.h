@@ -35,6 +35,7 @@ struct SurfaceLabel {
 struct SceneMarker {
   Eigen::Vector3d p_unit = Eigen::Vector3d::Zero();  ///< the point, unit frame
   render::Rgb color{0.9f, 0.0f, 0.0f};               ///< fill; the outline is dark
+  float scale = 1.0f;  ///< radius relative to the default (1.1% of the image's shorter side)
 };
 
 /// One rendered view of a panel.

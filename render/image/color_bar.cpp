@@ -108,6 +108,11 @@ void drawColorBar(cv::Mat& image, const cv::Rect& region, const ColorBarOptions&
   int widest_label = 0;
   for (double tick : ticks) {
     labels.push_back(formatTick(tick, step));
+    if (options.second_scale > 0.0) {
+      char second[48];
+      std::snprintf(second, sizeof second, " (%.2g", tick * options.second_scale);
+      labels.back() += std::string(second) + options.second_unit + ")";
+    }
     widest_label = std::max(widest_label, text.measure(labels.back(), tick_style).width);
   }
   const TextExtent tick_extent = text.measure("0", tick_style);

@@ -25,6 +25,10 @@ struct ColorBarOptions {
   std::string label;                       ///< the quantity's name (and unit), above the strip
   Orientation orientation = Orientation::kVertical;  ///< strip direction
   int target_ticks = 5;                              ///< about this many ticks, at round values
+  /// When > 0, each tick label also reads the value in a second unit: "0.1 (1.6 sp)" for
+  /// value * second_scale and second_unit " sp".
+  double second_scale = 0.0;
+  std::string second_unit;    ///< appended to the second reading, e.g. " sp"
   double text_size_px = 0.0;  ///< 0 scales with the image: 2.5% of its shorter side, >= 10 px
   Eigen::Vector3f text_color{0.1f, 0.1f, 0.1f};  ///< labels, ticks and frame, RGB in [0, 1]
 };
