@@ -6,6 +6,7 @@
 #include "app/figures/figure_cameras.h"
 #include "app/figures/figure_style.h"
 #include "app/figures/figure_text.h"
+#include "app/figures/kernel_palette.h"
 #include "app/figures/kernel_regions.h"
 #include "app/figures/node_scalars.h"
 #include "app/figures/safety_rings.h"
@@ -24,9 +25,10 @@ using Vec3 = Eigen::Vector3d;
 PanelView contactSafetyView(const Analysis& a, const ObjectDisplay& d, const Grasp& g, int node,
                             const render::ColorBarOptions& order_scale) {
   const int label = a.grasps.snr.node_kernel[static_cast<size_t>(node)];
+  const KernelPalette palette(a);
   PanelView view;
   const render::Colors colors = kernelFaceColors(a, d, [&](int k) {
-    return k == label ? lighten(kernelColor(label), 0.4f) : Rgb(0.8f, 0.8f, 0.8f);
+    return k == label ? lighten(palette.color(label), 0.4f) : Rgb(0.8f, 0.8f, 0.8f);
   });
   view.scene.meshes.push_back(coloredObject(d, colors));
   const double reach = addContactSafety(view.scene, a, node, 2.0, order_scale);

@@ -14,8 +14,6 @@ Rgb bridgingColor() { return Rgb(1.0f, 0.2f, 0.0f); }
 Rgb objectColor() { return Rgb(0.86f, 0.87f, 0.9f); }
 Rgb uncoveredColor() { return Rgb(0.93f, 0.93f, 0.93f); }
 
-Rgb kernelColor(int kernel) { return render::categoricalColor(kernel); }
-
 Rgb lighten(const Rgb& color, float amount) { return color + amount * (Rgb::Ones() - color); }
 
 // Paul Tol's "bright" scheme.

@@ -15,8 +15,6 @@ render::Rgb bridgingColor();   ///< bridging TR nodes and their cells (red-orang
 render::Rgb objectColor();     ///< the object where nothing is mapped onto it
 render::Rgb uncoveredColor();  ///< object parts TR does not reach (pale grey)
 
-/// Kernel `kernel`'s colour (a categorical colour); noneColor() for a node in no kernel (< 0).
-render::Rgb kernelColor(int kernel);
 /// `color` moved towards white by `amount` in [0, 1].
 render::Rgb lighten(const render::Rgb& color, float amount);
 /// The i-th of six strong colours, repeating, for the kernel-pair panel's grasps.

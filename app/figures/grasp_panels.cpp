@@ -9,6 +9,7 @@
 #include "app/figures/figure_style.h"
 #include "app/figures/figure_text.h"
 #include "app/figures/grasp_pose.h"
+#include "app/figures/kernel_palette.h"
 #include "app/figures/kernel_regions.h"
 #include "app/figures/sheet_panels.h"
 #include "core/grasp/strongest_kernel_pairs.h"
@@ -29,8 +30,9 @@ Panel graspPanel(const Analysis& a, const ObjectDisplay& d, int rank) {
   // Only the contacts' two regions in their (pale) colours: σ at a glance.
   const auto& kernel = a.grasps.snr.node_kernel;
   const int kp = kernel[static_cast<size_t>(g.p)], kq = kernel[static_cast<size_t>(g.q)];
+  const KernelPalette palette(a);
   const render::Colors colors = kernelFaceColors(a, d, [&](int k) {
-    return k >= 0 && (k == kp || k == kq) ? lighten(kernelColor(k), 0.35f) : objectColor();
+    return k >= 0 && (k == kp || k == kq) ? lighten(palette.color(k), 0.35f) : objectColor();
   });
   render::Mesh object = coloredObject(d, colors);
   object.opacity = 0.6f;
@@ -64,8 +66,8 @@ Panel graspPanel(const Analysis& a, const ObjectDisplay& d, int rank) {
       significantText(a.normalization.lengthToInput((grasp.q_unit - grasp.p_unit).norm()), 4) +
       " input units");
   panel.legend = {{contactColor(), "contacts P, Q"},
-                  {lighten(kernelColor(kp), 0.35f), "P's region " + kernelName(kp)},
-                  {lighten(kernelColor(kq), 0.35f), "Q's region " + kernelName(kq)},
+                  {lighten(palette.color(kp), 0.35f), "P's region " + kernelName(kp)},
+                  {lighten(palette.color(kq), 0.35f), "Q's region " + kernelName(kq)},
                   {normalColor(), "normals"},
                   {gripperColor(), "gripper (opened)"},
                   {render::viridis(0.5), "safety rings WF\u2081\u2026"},

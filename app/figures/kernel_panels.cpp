@@ -7,6 +7,7 @@
 #include "app/figures/figure_cameras.h"
 #include "app/figures/figure_style.h"
 #include "app/figures/figure_text.h"
+#include "app/figures/kernel_palette.h"
 #include "app/figures/kernel_regions.h"
 #include "app/figures/sheet_panels.h"
 #include "render/scene/colormaps.h"
@@ -95,36 +96,38 @@ Panel kernelSpherePanel(const Analysis& a, const ObjectDisplay& d) {
   const TessellatedSphere& ti = a.model.sphere;
   const SimplifiedNormalRepresentation& snr = a.grasps.snr;
   const int n = ti.nodeCount();
+  const KernelPalette palette(a);
   render::Colors cell_colors(n, 3);
   for (int j = 0; j < n; ++j) {
     const int k = snr.ti_node_kernel[static_cast<size_t>(j)];
-    const Rgb c = k >= 0                                  ? kernelColor(k)
+    const Rgb c = k >= 0                                  ? palette.color(k)
                   : snr.votes[static_cast<size_t>(j)] > 0 ? votedColor()
                                                           : unvotedColor();
     cell_colors.row(j) = c.transpose();
   }
   render::Scene scene;
   scene.meshes.push_back(sphereCells(ti, cell_colors, Rgb(0.6f, 0.6f, 0.6f)));
+  // Arrows for the named kernels only: the others share one colour, their arrows would say
+  // nothing but clutter.
   for (const DirectionKernel& k : snr.kernels) {
+    if (!palette.named(k.id)) continue;
     render::Arrow arrow;
     arrow.origin = k.normal;
     arrow.direction = k.normal;
     arrow.length = 0.3;
-    arrow.color = kernelColor(k.id);
+    arrow.color = palette.color(k.id);
     arrow.shaft_radius = 0.012;
     scene.arrows.push_back(arrow);
   }
   for (bool opposite : {false, true}) {
     PanelView view = sphereView(scene, d, opposite, 1.32);
     const Vec3 to_eye = -view.camera.direction();
-    int labelled = 0;
-    for (const DirectionKernel& k : snr.kernels) {
-      if (labelled >= kNamedKernels || k.amplitude_percent < 1.0) break;
+    for (int id : palette.namedKernels()) {
+      const DirectionKernel& k = snr.kernels[static_cast<size_t>(id)];
       if (k.normal.dot(to_eye) < 0.25) continue;
       view.labels.push_back({1.36 * k.normal,
                              kernelName(k.id) + " " + percentText(k.amplitude_percent),
                              Rgb(0.1f, 0.1f, 0.1f)});
-      ++labelled;
     }
     panel.views.push_back(std::move(view));
   }
@@ -142,9 +145,11 @@ Panel kernelRegionsPanel(const Analysis& a, const ObjectDisplay& d) {
   panel.name = "05-kernel-regions";
   panel.title = "Kernel regions on the object (Figs. 5d, 6b)";
   const render::Colors colors = kernelRegionColors(a, d);
+  const std::vector<render::Segment> outlines = kernelRegionOutlines(a, d);
   const std::vector<SurfaceLabel> labels = kernelRegionLabels(a);
   for (bool opposite : {false, true}) {
     PanelView view = objectView(d, coloredObject(d, colors), opposite);
+    view.scene.segments = outlines;
     view.labels = labelsFacing(labels, view.camera);
     view.caption = opposite ? "far side" : "front";
     panel.views.push_back(std::move(view));

@@ -12,23 +12,27 @@
 
 namespace dk {
 
-/// How many kernels the legends and labels name; the rest are counted.
-inline constexpr int kNamedKernels = 12;
-
 /// Per display triangle: `color_of(k)` of the kernel k of its nearest TR node (-1: in none),
 /// uncoveredColor() where TR does not reach.
 render::Colors kernelFaceColors(const Analysis& analysis, const ObjectDisplay& display,
                                 const std::function<render::Rgb(int kernel)>& color_of);
 
-/// Per display triangle: its kernel's colour, grey in no kernel, pale where TR does not reach
-/// (as 05-kernel-regions colours the object).
+/// Per display triangle: its kernel's KernelPalette colour (the neutral one for a kernel not
+/// named), grey in no kernel, pale where TR does not reach (as 05-kernel-regions colours it).
 render::Colors kernelRegionColors(const Analysis& analysis, const ObjectDisplay& display);
 
-/// The names of the first twelve kernels, each at a node near the middle of its region.
+/// The outlines of the kernel regions: the display mesh's edges between two triangles of
+/// different kernels (or in none), lifted a little off the surface. They are the very edges
+/// where the paint changes, so the paint cannot spill past them.
+std::vector<render::Segment> kernelRegionOutlines(const Analysis& analysis,
+                                                  const ObjectDisplay& display);
+
+/// The names of the named kernels (KernelPalette), each at a node near the middle of its
+/// region: the best grasp's two first, so that overlap never drops them, then by amplitude.
 std::vector<SurfaceLabel> kernelRegionLabels(const Analysis& analysis);
 
-/// Legend entries for the first twelve kernels (largest first, as the kernel ids are ordered)
-/// with their amplitudes, the rest summed up in one entry.
+/// Legend entries for the named kernels (largest first) with their amplitudes, then one entry in
+/// the neutral colour for all the others.
 std::vector<LegendEntry> kernelLegend(const Analysis& analysis);
 
 }  // namespace dk

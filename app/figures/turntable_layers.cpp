@@ -110,6 +110,7 @@ TurntableScene buildTurntableScene(const Analysis& a, const ObjectDisplay& d,
     switch (layer.kind) {
       case TurntableLayerKind::kKernels: {
         object.face_colors = kernelRegionColors(a, d);
+        for (render::Segment& s : kernelRegionOutlines(a, d)) out.scene.segments.push_back(s);
         out.labels = kernelRegionLabels(a);
         names.push_back("kernel regions");
         std::string text = std::to_string(a.grasps.snr.kernels.size()) + " kernels";

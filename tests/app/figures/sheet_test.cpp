@@ -17,6 +17,7 @@
 
 #include "app/figures/figure_sheet.h"
 #include "app/figures/figure_style.h"
+#include "app/figures/kernel_palette.h"
 #include "app/figures/object_display.h"
 #include "app/figures/sheet_panels.h"
 #include "app/figures/view_axes.h"
@@ -91,11 +92,12 @@ double hueDistance(double a, double b) {
 // Object pixels: anything not (nearly) the white background.
 bool isObject(const cv::Vec3b& p) { return p[0] < 245 || p[1] < 245 || p[2] < 245; }
 
-// How many of the categorical kernel colours 0..8 cover at least `min_fraction` of the object
-// pixels: each saturated pixel counts for the colour of nearest hue, if within 5 degrees.
+// How many of the kernel palette's first six colours (the cube's six kernels) cover at least
+// `min_fraction` of the object pixels: each saturated pixel counts for the colour of nearest
+// hue, if within 5 degrees.
 int kernelColoursShown(const std::vector<cv::Mat>& images, double min_fraction) {
   std::vector<double> hues;
-  for (int k = 0; k < 9; ++k) hues.push_back(colorHsv(render::categoricalColor(k)).hue);
+  for (int k = 0; k < 6; ++k) hues.push_back(colorHsv(KernelPalette::distinctColors()[k]).hue);
   std::vector<long> counts(hues.size(), 0);
   long object = 0;
   for (const cv::Mat& image : images)
