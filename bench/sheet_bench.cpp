@@ -119,11 +119,12 @@ void BM_PngEncodePanel1024(benchmark::State& state) {
 BENCHMARK(BM_PngEncodePanel1024)->Unit(benchmark::kMillisecond);
 
 // Everything `sheet` does after the analysis, without the candidates: display, twelve panels
-// at 1024^2, the 4096-wide sheet, and the PNG bytes of all of them (files not written).
+// at 1024^2, the 4096-wide sheet, the 1920-wide overview, and the PNG bytes of all of them
+// (files not written).
 void BM_SheetBunny(benchmark::State& state) {
   const Bunny& b = bunny();
   dk::FigureRenderer& renderer = figureRenderer();
-  double display = 0, panels = 0, sheet = 0, encode = 0;
+  double display = 0, panels = 0, sheet = 0, overview = 0, encode = 0;
   for (auto _ : state) {
     const dk::SheetImages images = dk::renderSheet(b.analysis, bunnyOptions(0), renderer);
     const auto start = std::chrono::steady_clock::now();
@@ -133,12 +134,14 @@ void BM_SheetBunny(benchmark::State& state) {
     display += images.display_ms;
     panels += images.panels_ms;
     sheet += images.sheet_ms;
+    overview += images.overview_ms;
     benchmark::DoNotOptimize(files.data());
   }
   const double n = static_cast<double>(state.iterations());
   state.counters["display_ms"] = display / n;
   state.counters["panels_ms"] = panels / n;
   state.counters["compose_ms"] = sheet / n;
+  state.counters["overview_ms"] = overview / n;
   state.counters["encode_ms"] = encode / n;
   state.counters["analysis_ms"] = b.analysis_ms;
   const dk::SheetImages images = dk::renderSheet(b.analysis, bunnyOptions(0), renderer);

@@ -13,6 +13,7 @@
 #include "app/figures/figure_text.h"
 #include "app/figures/fit_truth.h"
 #include "app/figures/object_display.h"
+#include "app/figures/overview_sheet.h"
 #include "app/figures/sheet_panels.h"
 #include "app/files/output_files.h"
 #include "core/util/errors.h"
@@ -167,10 +168,10 @@ cv::Mat FigureRenderer::renderView(const PanelView& view, int w, int h, double t
   return image;
 }
 
-cv::Mat FigureRenderer::renderPanel(const Panel& panel, int size) {
+cv::Mat FigureRenderer::renderPanel(const Panel& panel, int size, double text_px) {
   render::TextRenderer& text = *text_;
   cv::Mat canvas(size, size, CV_8UC3, cv::Scalar(255, 255, 255));
-  const double text_px = std::max(10.0, std::round(size / 50.0));
+  if (!(text_px > 0)) text_px = std::max(10.0, std::round(size / 50.0));
   const int pad = std::max(4, static_cast<int>(std::lround(0.014 * size)));
   render::TextStyle style;
   style.size_px = text_px;
@@ -215,7 +216,9 @@ cv::Mat FigureRenderer::renderPanel(const Panel& panel, int size) {
   const int block = (rows + static_cast<int>(lines.size())) * line_height;
   const int bottom = block > 0 ? block + 2 * pad : 0;
 
-  const int bar_width = panel.color_bar ? static_cast<int>(std::lround(0.15 * size)) : 0;
+  // Room for tick labels such as "0.100 (1.6 sp)" when the type is large for the panel.
+  const int bar_width =
+      panel.color_bar ? static_cast<int>(std::lround(std::max(0.15 * size, 8.0 * text_px))) : 0;
   const cv::Rect area(0, 0, size - bar_width, size - bottom);
 
   if (panel.table) {
@@ -281,7 +284,7 @@ cv::Mat FigureRenderer::renderPanel(const Panel& panel, int size) {
   }
 
   render::TitleBarOptions title;
-  title.text_size_px = std::max(12.0, std::round(size / 34.0));
+  title.text_size_px = std::max({12.0, std::round(size / 34.0), 1.2 * text_px});
   return render::addTitleBar(canvas, panel.title, text, title);
 }
 
@@ -361,15 +364,29 @@ SheetImages renderSheet(const Analysis& a, const FigureOptions& options, FigureR
   images.display_ms = msSince(start);
 
   start = Clock::now();
-  // One panel at a time, so that only one scene is alive.
+  // One panel at a time, so that only one scene is alive; the overview's are drawn a second
+  // time at its size while their scene is at hand.
+  const OverviewLayout overview;
+  std::vector<cv::Mat> overview_panels;
+  double overview_ms = 0;
   for (const std::function<Panel()>& build : sheetPanelBuilders(a, display)) {
     const auto panel_start = Clock::now();
     const Panel panel = build();
     images.panel_names.push_back(panel.name);
     images.panels.push_back(renderer.renderPanel(panel, options.panel_size));
     images.panel_ms.push_back(msSince(panel_start));
+    if (inOverview(panel.name)) {
+      const auto overview_start = Clock::now();
+      overview_panels.push_back(
+          renderer.renderPanel(panel, overviewCellSize(overview), overview.text_px));
+      overview_ms += msSince(overview_start);
+    }
   }
-  images.panels_ms = msSince(start);
+  images.panels_ms = msSince(start) - overview_ms;
+
+  start = Clock::now();
+  images.overview = composeOverview(a, overview_panels, options, renderer.text(), overview);
+  images.overview_ms = overview_ms + msSince(start);
 
   start = Clock::now();
   images.sheet = composePanelSheet(a, images.panels, options, renderer.text());
@@ -396,6 +413,10 @@ std::vector<EncodedFile> encodeSheet(const SheetImages& images) {
     std::snprintf(name, sizeof name, "rank-%02d.png", static_cast<int>(i) + 1);
     files.push_back({std::filesystem::path("candidates") / name, {}});
     sources.push_back(&images.candidates[i]);
+  }
+  if (!images.overview.empty()) {
+    files.push_back({"overview.png", {}});
+    sources.push_back(&images.overview);
   }
   files.push_back({"sheet.png", {}});
   sources.push_back(&images.sheet);

@@ -53,7 +53,8 @@ class FigureRenderer {
   cv::Mat renderView(const PanelView& view, int width, int height, double text_px = 0);
   /// The whole panel: views (or its table), labels, colour bar, legend and notes on a
   /// size x size canvas under a title bar (so the image is `size` wide and a little taller).
-  cv::Mat renderPanel(const Panel& panel, int size);
+  /// `text_px` is the notes' size; 0 scales it with the panel (size / 50, >= 10 px).
+  cv::Mat renderPanel(const Panel& panel, int size, double text_px = 0);
   /// The text renderer, for composing sheets.
   render::TextRenderer& text();
   /// The phases of the last scene drawn (renderView, renderPanel's last view).
@@ -72,11 +73,13 @@ struct SheetImages {
   std::vector<std::string> panel_names;  ///< "01-input", ... (file stems)
   std::vector<cv::Mat> panels;           ///< at full size
   cv::Mat sheet;                         ///< the panels, downscaled, under the header
+  cv::Mat overview;                      ///< six panels at screen size (overview_sheet.h)
   std::vector<cv::Mat> candidates;       ///< ranks 1, 2, ...
   double display_ms = 0;                 ///< preparing the object for display
   std::vector<double> panel_ms;          ///< drawing each panel (building its scene included)
   double panels_ms = 0;                  ///< drawing the twelve panels
   double sheet_ms = 0;                   ///< composing the sheet
+  double overview_ms = 0;                ///< drawing the overview's panels and composing it
   double candidates_ms = 0;              ///< drawing the candidates
 };
 
@@ -89,7 +92,7 @@ std::vector<std::string> sheetHeader(const Analysis& analysis, bool timings);
 cv::Mat composePanelSheet(const Analysis& analysis, const std::vector<cv::Mat>& panels,
                           const FigureOptions& options, render::TextRenderer& text);
 
-/// Draws the twelve panels, the sheet and the candidates of `analysis`.
+/// Draws the twelve panels, the sheet, the overview and the candidates of `analysis`.
 SheetImages renderSheet(const Analysis& analysis, const FigureOptions& options,
                         FigureRenderer& renderer);
 
@@ -99,7 +102,8 @@ struct EncodedFile {
   std::vector<unsigned char> bytes;
 };
 
-/// PNG bytes of every image: panels/NN-name.png, candidates/rank-NN.png, then sheet.png.
+/// PNG bytes of every image: panels/NN-name.png, candidates/rank-NN.png, overview.png, then
+/// sheet.png.
 std::vector<EncodedFile> encodeSheet(const SheetImages& images);
 
 /// Writes the files under `dir` (each atomically; sheet.png last, so that its presence means

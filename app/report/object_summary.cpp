@@ -13,9 +13,9 @@ namespace fs = std::filesystem;
 
 namespace {
 
-const char* const kObjectFiles[] = {"thumb.png",     "sheet.png",      "index.html",
-                                    "turntable.mp4", "turntable.webp", "analysis.json",
-                                    "model.ply"};
+const char* const kObjectFiles[] = {"thumb.png",     "overview.png",  "sheet.png",
+                                    "index.html",    "turntable.mp4", "turntable.webp",
+                                    "analysis.json", "model.ply"};
 
 // File names in FOLDER/sub matching `pattern`, as "sub/name", in the order of their numbers.
 std::vector<std::string> listImages(const fs::path& folder, const std::string& sub,

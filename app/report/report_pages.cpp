@@ -100,6 +100,7 @@ struct Link {
 
 std::vector<Link> objectLinks(const ObjectSummary& o) {
   std::vector<Link> links;
+  if (o.has("overview.png")) links.push_back({"overview", "overview.png"});
   if (o.has("sheet.png")) links.push_back({"sheet", "sheet.png"});
   if (o.has("index.html") && !o.panels.empty()) links.push_back({"panels", "index.html#panels"});
   if (o.has("turntable.mp4")) links.push_back({"video", "turntable.mp4"});
@@ -224,6 +225,11 @@ std::string objectPageHtml(const ObjectSummary& o) {
     for (const std::string& w : o.warnings) page += "<li>" + htmlEscape(w) + "</li>";
     page += "</ul>\n";
   }
+  // The overview first: it reads at screen size; the sheet has every panel.
+  if (o.has("overview.png"))
+    page +=
+        "<h2 id=\"overview\">Overview</h2>\n<a href=\"overview.png\"><img class=\"wide\" "
+        "src=\"overview.png\" alt=\"overview\"></a>\n";
   if (o.has("sheet.png"))
     page +=
         "<h2 id=\"sheet\">Sheet</h2>\n<a href=\"sheet.png\"><img class=\"wide\" "

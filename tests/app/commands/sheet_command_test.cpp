@@ -102,6 +102,12 @@ TEST(SheetCommand, WritesTwelvePanelsTheSheetCandidatesAndTheAnalysis) {
   EXPECT_GT(sheet.rows, 2 * 24 + 3 * panel_height + 2 * 12);
   EXPECT_LT(sheet.rows, 2 * 24 + 3 * panel_height + 2 * 12 + 200);
 
+  // The overview: screen size whatever the panels' size.
+  const cv::Mat overview = cv::imread((out / "overview.png").string());
+  ASSERT_FALSE(overview.empty());
+  EXPECT_LE(overview.cols, 1920);
+  EXPECT_GT(overview.cols, 1800);
+
   int candidates = 0;
   for (const auto& entry : fs::directory_iterator(out / "candidates")) {
     ++candidates;
@@ -141,7 +147,7 @@ TEST(SheetCommand, TwoRunsGiveIdenticalPngBytes) {
     EXPECT_EQ(readBytes(entry.path()), readBytes(work / "b" / relative)) << relative;
     ++compared;
   }
-  EXPECT_EQ(compared, 12 + 2 + 1);
+  EXPECT_EQ(compared, 12 + 2 + 1 + 1) << "panels, candidates, the sheet and the overview";
 }
 
 TEST(SheetCommand, BadInputExitsThreeAndCreatesNothing) {

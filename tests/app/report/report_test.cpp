@@ -113,7 +113,8 @@ TEST_F(ReportTest, TwoGoodMeshesAndABadFile) {
     const fs::path folder = out / name;
     const nlohmann::json status = readJson(folder / "status.json");
     EXPECT_TRUE(status.at("ok").get<bool>()) << status.dump();
-    for (const char* file : {"sheet.png", "thumb.png", "index.html", "analysis.json", "model.ply"})
+    for (const char* file :
+         {"overview.png", "sheet.png", "thumb.png", "index.html", "analysis.json", "model.ply"})
       EXPECT_TRUE(fs::is_regular_file(folder / file)) << folder / file;
     size_t panels = 0;
     for (const auto& entry : fs::directory_iterator(folder / "panels"))
@@ -122,6 +123,8 @@ TEST_F(ReportTest, TwoGoodMeshesAndABadFile) {
     EXPECT_FALSE(readJson(folder / "analysis.json").at("grasps").empty());
     const std::string object_page = readFile(folder / "index.html");
     EXPECT_NE(object_page.find("panels/01-input.png"), std::string::npos);
+    EXPECT_NE(object_page.find("src=\"overview.png\""), std::string::npos);
+    EXPECT_NE(object_page.find("src=\"sheet.png\""), std::string::npos);
     EXPECT_TRUE(fs::is_regular_file(folder / "turntable.mp4"));
     EXPECT_TRUE(fs::is_regular_file(folder / "turntable.webp"));
     EXPECT_NE(html.find(std::string(name) + "/turntable.mp4"), std::string::npos);
@@ -134,10 +137,10 @@ TEST_F(ReportTest, TwoGoodMeshesAndABadFile) {
   EXPECT_FALSE(fs::exists(out / "garbage" / "sheet.png"));
   expectLinksResolve(out / "index.html");
   expectLinksResolve(out / "report.md");
-  // Each good row links the object's sheet and panels (and its video when built).
+  // Each good row links the object's overview, sheet and panels (and its video when built).
   for (const char* name : {"box_25mm", "pyramid_25mm"}) {
     const std::vector<std::string> links = pageLinks(out / "index.html");
-    for (const std::string target : {"/sheet.png", "/index.html", "/thumb.png"})
+    for (const std::string target : {"/overview.png", "/sheet.png", "/index.html", "/thumb.png"})
       EXPECT_NE(std::find(links.begin(), links.end(), name + target), links.end())
           << name << target;
   }
