@@ -1,6 +1,7 @@
 // The surface's shape around contacts: 06/07/08-cone-curvature-J and 09-safety-wavefronts.
 #include <algorithm>
 #include <cstdio>
+#include <optional>
 #include <string>
 
 #include "app/figures/figure_cameras.h"
@@ -79,15 +80,29 @@ Panel safetyWavefrontsPanel(const Analysis& a, const ObjectDisplay& d) {
   panel.name = "09-safety-wavefronts";
   panel.title = "Safety distance: complete wave-fronts (Fig. 9)";
   const auto& top = a.grasps.search.top;
+  // Without a grasp, the wave-fronts of the closest rejected pair: they show why ρ is 0.
+  std::optional<RejectedPair> closest;
   if (top.empty()) {
-    panel.views.push_back(plainObjectView(d));
-    panel.notes.push_back(noGraspNote(a));
-    return panel;
+    closest = d.closest_rejected;
+    if (!closest) {
+      panel.views.push_back(plainObjectView(d));
+      panel.notes.push_back(noGraspNote(a));
+      return panel;
+    }
   }
-  const Grasp& g = top.front();
+  const Grasp& g = top.empty() ? closest->pair : top.front();
   const int max_order = largerCompleteOrder(a, g);
   const render::ColorBarOptions order_scale = safetyOrderScale(max_order);
-  for (int node : {g.p, g.q}) panel.views.push_back(contactSafetyView(a, d, g, node, order_scale));
+  for (int node : {g.p, g.q}) {
+    PanelView view = contactSafetyView(a, d, g, node, order_scale);
+    view.caption = "zoomed on " + view.caption;
+    panel.views.push_back(std::move(view));
+  }
+  if (closest) {
+    panel.title = "No grasp: wave-fronts of the closest pair (Fig. 9)";
+    panel.notes.push_back(noGraspNote(a));
+    panel.notes.push_back(rejectedPairNote(a, g, closest->nonzero_product));
+  }
   panel.color_bar = safetyOrderBar(max_order);
   panel.legend = {{lastCompleteColor(), "WF_jmax: last complete"},
                   {incompleteColor(), "first incomplete"},
@@ -95,7 +110,8 @@ Panel safetyWavefrontsPanel(const Analysis& a, const ObjectDisplay& d) {
                   {contactColor(), "contact"}};
   const bool surface = a.grasps.surface.computed;
   panel.notes.push_back(
-      "best grasp: WF_j complete when all its nodes carry the contact's kernel; \u03c1_wf = "
+      std::string(closest ? "closest pair" : "best grasp") +
+      ": WF_j complete when all its nodes carry the contact's kernel; \u03c1_wf = "
       "distance to WF_jmax (unit frame)" +
       (surface ? "; \u03c1_s = radius on S within which its normal stays in " +
                      fixedText(a.grasps.surface.cone_degrees, 1) + "\u00b0 of the kernel's"

@@ -1,6 +1,9 @@
 #include "app/figures/figure_text.h"
 
+#include <cmath>
 #include <filesystem>
+#include <utility>
+#include <vector>
 
 #include "app/pipeline/analysis.h"
 #include "core/util/number_text.h"
@@ -59,9 +62,40 @@ std::string featureLine(const PairFeatures& f) {
          "   \u03c7 = " + fixedText(f.chi, 3) + "   \u03c1 = " + fixedText(f.rho, 3);
 }
 
+std::string qualityText(double quality, int decimals) {
+  if (quality == 0) return "0";
+  return std::abs(quality) >= 0.01 ? fixedText(quality, decimals) : significantText(quality, 3);
+}
+
+std::string zeroFactorsText(const PairFactors& f) {
+  std::vector<std::string> zero;
+  const std::pair<double, const char*> factors[] = {{f.tau, "F\u03c4"},   {f.sigma, "F\u03c3"},
+                                                    {f.alpha, "F\u03b1"}, {f.lambda, "F\u03bb"},
+                                                    {f.chi, "F\u03c7"},   {f.rho, "F\u03c1"}};
+  for (const auto& [value, name] : factors)
+    if (!(value > 0)) zero.push_back(name);
+  std::string text;
+  for (size_t i = 0; i < zero.size(); ++i)
+    text += (i == 0 ? "" : i + 1 == zero.size() ? " and " : ", ") + zero[i];
+  return text;
+}
+
+std::string rejectedPairNote(const Analysis& a, const Grasp& g, double nonzero_product) {
+  const auto& kernel = a.grasps.snr.node_kernel;
+  const PairFeatures& x = g.quality.features;
+  std::string why = zeroFactorsText(g.quality.factors);
+  if (!(g.quality.factors.rho > 0)) why += " (\u03c1 = " + significantText(x.rho) + ")";
+  if (!(g.quality.factors.tau > 0)) why += " (normals not opposed within the friction cone)";
+  if (!(g.quality.factors.lambda > 0)) why += " (\u03bb = " + fixedText(x.lambda, 3) + ")";
+  return "closest pair: P node " + std::to_string(g.p) + " (" +
+         kernelName(kernel[static_cast<size_t>(g.p)]) + "), Q node " + std::to_string(g.q) + " (" +
+         kernelName(kernel[static_cast<size_t>(g.q)]) + "); F = 0 by " + why +
+         "; its other factors give " + qualityText(nonzero_product);
+}
+
 std::string factorLine(const PairQuality& q) {
   const PairFactors& f = q.factors;
-  return "F = " + fixedText(q.quality, 4) + " = F\u03c4 " + significantText(f.tau) +
+  return "F = " + qualityText(q.quality, 4) + " = F\u03c4 " + significantText(f.tau) +
          " \u00b7 F\u03c3 " + significantText(f.sigma) + " \u00b7 F\u03b1 " +
          fixedText(f.alpha, 3) + " \u00b7 F\u03bb " + fixedText(f.lambda, 3) + " \u00b7 F\u03c7 " +
          fixedText(f.chi, 3) + " \u00b7 F\u03c1 " + fixedText(f.rho, 3);

@@ -4,6 +4,7 @@
 
 #include <string>
 
+#include "core/grasp/grasp_search.h"
 #include "core/grasp/pair_features.h"
 
 namespace dk {
@@ -13,6 +14,17 @@ struct Analysis;
 /// The note of a panel whose subject needs a grasp when there is none: "no grasp: " and the
 /// cause the pair counts name (search.rejected_by).
 std::string noGraspNote(const Analysis& analysis);
+
+/// The quality F as the figures print it: 3 decimals (`decimals`) from 0.01 up, below that 3
+/// significant digits, so that a tiny F never reads "0.000"; exactly 0 prints "0".
+std::string qualityText(double quality, int decimals = 3);
+
+/// The factors of F (eq. 12) that are 0, as "Fρ" or "Fτ and Fρ"; empty if none is.
+std::string zeroFactorsText(const PairFactors& factors);
+
+/// A sentence on the pair nearest to a grasp when there is none: "closest pair: P node 12 (k3),
+/// Q node 40 (k5); F = 0 by Fρ = 0 (ρ = 0); its other factors give 0.41".
+std::string rejectedPairNote(const Analysis& analysis, const Grasp& pair, double nonzero_product);
 
 /// `s` with a leading '-' replaced by a true minus sign (U+2212).
 std::string withTrueMinus(std::string s);

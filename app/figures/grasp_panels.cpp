@@ -2,6 +2,7 @@
 #include <algorithm>
 #include <cstdint>
 #include <cstdio>
+#include <optional>
 #include <stdexcept>
 #include <string>
 
@@ -80,15 +81,49 @@ Panel graspPanel(const Analysis& a, const ObjectDisplay& d, int rank) {
 Panel bestGraspPanel(const Analysis& a, const ObjectDisplay& d) {
   if (a.grasps.search.top.empty()) {
     Panel panel;
-    panel.views.push_back(plainObjectView(d));
-    panel.notes.push_back(noGraspNote(a));
     panel.name = "10-best-grasp";
-    panel.title = "Best grasp (Figs. 7, 13a)";
+    panel.title = "No grasp: the closest pair (Figs. 7, 13a)";
+    const std::optional<RejectedPair>& closest = d.closest_rejected;
+    if (!closest) {
+      panel.views.push_back(plainObjectView(d));
+      panel.notes.push_back(noGraspNote(a));
+      return panel;
+    }
+    // What zeroed it, where: its two regions tinted, the contacts and PQ over the object.
+    const Grasp& g = closest->pair;
+    const auto& kernel = a.grasps.snr.node_kernel;
+    const int kp = kernel[static_cast<size_t>(g.p)], kq = kernel[static_cast<size_t>(g.q)];
+    const KernelPalette palette(a);
+    render::Mesh object = coloredObject(
+        d, kernelFaceColors(a, d, [&](int k) {
+          return k >= 0 && (k == kp || k == kq) ? lighten(palette.color(k), 0.35f) : objectColor();
+        }));
+    object.opacity = 0.6f;
+    PanelView view = objectView(d, std::move(object));
+    render::Segment pq;
+    pq.a = nodePosition(a, g.p);
+    pq.b = nodePosition(a, g.q);
+    pq.width = 2.0;
+    pq.color = pqLineColor();
+    view.scene.segments.push_back(pq);
+    view.markers.push_back({pq.a, contactColor()});
+    view.markers.push_back({pq.b, contactColor()});
+    view.labels.push_back({pq.a, "P"});
+    view.labels.push_back({pq.b, "Q"});
+    view.caption = "closest rejected pair";
+    panel.views.push_back(std::move(view));
+    panel.legend = {{contactColor(), "closest pair P, Q"},
+                    {lighten(palette.color(kp), 0.35f), "P's region " + kernelName(kp)},
+                    {lighten(palette.color(kq), 0.35f), "Q's region " + kernelName(kq)}};
+    panel.notes.push_back(noGraspNote(a));
+    panel.notes.push_back(rejectedPairNote(a, g, closest->nonzero_product));
+    panel.notes.push_back(factorLine(g.quality));
+    panel.notes.push_back(featureLine(g.quality.features));
     return panel;
   }
   Panel panel = graspPanel(a, d, 1);
   panel.name = "10-best-grasp";
-  panel.title = "Best grasp, F = " + fixedText(a.grasps.search.top.front().quality.quality, 3) +
+  panel.title = "Best grasp, F = " + qualityText(a.grasps.search.top.front().quality.quality) +
                 " (Figs. 7, 13a)";
   return panel;
 }
@@ -119,7 +154,7 @@ Panel kernelPairsPanel(const Analysis& a, const ObjectDisplay& d) {
     s.color = c;
     view.scene.segments.push_back(s);
     panel.legend.push_back({c, kernelName(pairs[i]->a) + " + " + kernelName(pairs[i]->b) + ": F " +
-                                   fixedText(g.quality.quality, 3)});
+                                   qualityText(g.quality.quality)});
   }
   panel.views.push_back(std::move(view));
   if (shown == 0) panel.notes.push_back(noGraspNote(a));
@@ -129,7 +164,7 @@ Panel kernelPairsPanel(const Analysis& a, const ObjectDisplay& d) {
   return panel;
 }
 
-Panel rankingPanel(const Analysis& a) {
+Panel rankingPanel(const Analysis& a, const ObjectDisplay& d) {
   Panel panel;
   panel.name = "12-ranking";
   panel.title = "Ranking: the top 10 grasps (eq. 12)";
@@ -146,14 +181,29 @@ Panel rankingPanel(const Analysis& a) {
     const Grasp& g = top[i];
     const PairFeatures& f = g.quality.features;
     const double width = (nodePosition(a, g.q) - nodePosition(a, g.p)).norm();
-    table.rows.push_back({std::to_string(i + 1), fixedText(g.quality.quality, 4),
+    table.rows.push_back({std::to_string(i + 1), qualityText(g.quality.quality, 4),
                           significantText(f.tau), significantText(f.sigma), degreesText(f.alpha),
                           fixedText(f.lambda, 3), fixedText(f.chi, 3), fixedText(f.rho, 3),
                           kernelName(kernel[static_cast<size_t>(g.p)]) + "\u2013" +
                               kernelName(kernel[static_cast<size_t>(g.q)]),
                           significantText(a.normalization.lengthToInput(width), 4)});
   }
-  if (top.empty()) panel.notes.push_back(noGraspNote(a));
+  if (top.empty()) {
+    // No rank to give: the closest pair in the table's one row, what zeroed it in the notes.
+    panel.notes.push_back(noGraspNote(a));
+    if (const std::optional<RejectedPair>& closest = d.closest_rejected) {
+      const Grasp& g = closest->pair;
+      const PairFeatures& f = g.quality.features;
+      const double width = (nodePosition(a, g.q) - nodePosition(a, g.p)).norm();
+      table.rows.push_back({"\u2013", "0", significantText(f.tau), significantText(f.sigma),
+                            degreesText(f.alpha), fixedText(f.lambda, 3), fixedText(f.chi, 3),
+                            fixedText(f.rho, 3),
+                            kernelName(kernel[static_cast<size_t>(g.p)]) + "\u2013" +
+                                kernelName(kernel[static_cast<size_t>(g.q)]),
+                            significantText(a.normalization.lengthToInput(width), 4)});
+      panel.notes.push_back(rejectedPairNote(a, g, closest->nonzero_product));
+    }
+  }
   panel.table = table;
   panel.notes.push_back("strategy 1 (\u00a74.1): " + std::to_string(top.size()) +
                         " pairs kept of " + std::to_string(a.grasps.search.pairs_total) + "; " +
@@ -173,7 +223,7 @@ Panel candidatePanel(const Analysis& a, const ObjectDisplay& d, int rank) {
   panel.name = name;
   panel.title =
       "Rank " + std::to_string(rank) + " of " + std::to_string(top.size()) +
-      "  \u00b7  F = " + fixedText(top[static_cast<size_t>(rank - 1)].quality.quality, 4) +
+      "  \u00b7  F = " + qualityText(top[static_cast<size_t>(rank - 1)].quality.quality, 4) +
       "  \u00b7  " + fileName(a.mesh_path);
   return panel;
 }

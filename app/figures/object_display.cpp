@@ -115,6 +115,8 @@ ObjectDisplay prepareObjectDisplay(const Analysis& a, const ViewAxes& axes) {
   d.mesh = splitAtCreases(subdivideForDisplay(a.mesh_unit, 0.5 * node_spacing));
   d.mesh.color = objectColor();
   frameObject(a.mesh_unit, d);
+  if (a.grasps.search.top.empty())
+    d.closest_rejected = closestRejectedPair(a.grasps.field, a.grasp_options.quality);
 
   d.cover_distance = node_spacing;
   const int vertices = static_cast<int>(d.mesh.vertices.rows());

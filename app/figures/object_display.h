@@ -3,10 +3,12 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <optional>
 #include <vector>
 
 #include "app/figures/view_axes.h"
 #include "app/pipeline/analysis.h"
+#include "core/grasp/closest_rejected_pair.h"
 #include "render/scene/scene.h"
 
 namespace dk {
@@ -32,6 +34,9 @@ struct ObjectDisplay {
   render::BoundingSphere frame;  ///< encloses the object, unit frame: every object view frames it
   render::Points fit_points;     ///< up to a few thousand of the object's vertices, for fitCamera
   ViewAxes axes;                 ///< the named views' axes
+  /// Without a grasp: the pair nearest to one (closestRejectedPair), which 09, 10 and 12 show
+  /// with the factor that zeroed it; found once here, for it costs an O(n^2) pass.
+  std::optional<RejectedPair> closest_rejected;
 };
 
 /// Builds the display of `analysis`'s object. `axes` are copied into it.

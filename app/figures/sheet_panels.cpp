@@ -14,7 +14,7 @@ std::vector<std::function<Panel()>> sheetPanelBuilders(const Analysis& a, const 
           [&a, &d] { return safetyWavefrontsPanel(a, d); },
           [&a, &d] { return bestGraspPanel(a, d); },
           [&a, &d] { return kernelPairsPanel(a, d); },
-          [&a] { return rankingPanel(a); }};
+          [&a, &d] { return rankingPanel(a, d); }};
 }
 
 }  // namespace dk

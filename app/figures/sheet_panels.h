@@ -43,8 +43,9 @@ Panel safetyWavefrontsPanel(const Analysis& analysis, const ObjectDisplay& displ
 Panel bestGraspPanel(const Analysis& analysis, const ObjectDisplay& display);
 /// 11-kernel-pairs: the best grasp of each of the strongest kernel pairs (Fig. 13b).
 Panel kernelPairsPanel(const Analysis& analysis, const ObjectDisplay& display);
-/// 12-ranking: a table of the top 10 grasps with their features.
-Panel rankingPanel(const Analysis& analysis);
+/// 12-ranking: a table of the top 10 grasps with their features (without a grasp, the closest
+/// rejected pair).
+Panel rankingPanel(const Analysis& analysis, const ObjectDisplay& display);
 /// The grasp of rank `rank` (1-based) seen perpendicular to PQ with contacts, normals, line PQ,
 /// gripper glyph and safety rings; rank, F and the six features in its title and notes.
 /// Throws std::out_of_range if there is no such grasp.
