@@ -288,7 +288,7 @@ cv::Mat FigureRenderer::renderPanel(const Panel& panel, int size, double text_px
   return render::addTitleBar(canvas, panel.title, text, title);
 }
 
-std::vector<std::string> sheetHeader(const Analysis& a, bool timings) {
+std::vector<std::string> sheetHeader(const Analysis& a, bool timings, const ObjectDisplay* d) {
   const FitQuality& q = a.model.fit.quality;
   // The two distances that can be large: nodes off the surface (bridges) and surface off the
   // model (truncated parts). The mean node distance is about 0: nodes are projected onto S.
@@ -305,7 +305,7 @@ std::vector<std::string> sheetHeader(const Analysis& a, bool timings) {
                        std::to_string(a.model.nodeCount()) + " nodes \u00b7 " + fit + " \u00b7 " +
                        std::to_string(a.grasps.snr.kernels.size()) + " kernels";
   lines.push_back(counts);
-  lines.push_back("fit: " + fitTruthText(fitTruth(a)));
+  lines.push_back("fit: " + fitTruthText(fitTruth(a, d)));
   std::string best =
       a.grasps.search.top.empty()
           ? std::string("no grasp")
@@ -325,12 +325,13 @@ std::vector<std::string> sheetHeader(const Analysis& a, bool timings) {
 }
 
 cv::Mat composePanelSheet(const Analysis& a, const std::vector<cv::Mat>& panels,
-                          const FigureOptions& options, render::TextRenderer& text) {
+                          const FigureOptions& options, render::TextRenderer& text,
+                          const ObjectDisplay* display) {
   constexpr int kColumns = 4;
   render::SheetOptions layout;
   layout.columns = kColumns;
   layout.title = "dkgrasp \u00b7 " + fileName(a.mesh_path);
-  layout.header_lines = sheetHeader(a, options.timings);
+  layout.header_lines = sheetHeader(a, options.timings, display);
   int widest = 0;
   for (const cv::Mat& p : panels) widest = std::max(widest, p.cols);
   const int grid_limit =
@@ -385,11 +386,12 @@ SheetImages renderSheet(const Analysis& a, const FigureOptions& options, FigureR
   images.panels_ms = msSince(start) - overview_ms;
 
   start = Clock::now();
-  images.overview = composeOverview(a, overview_panels, options, renderer.text(), overview);
+  images.overview =
+      composeOverview(a, overview_panels, options, renderer.text(), overview, &display);
   images.overview_ms = overview_ms + msSince(start);
 
   start = Clock::now();
-  images.sheet = composePanelSheet(a, images.panels, options, renderer.text());
+  images.sheet = composePanelSheet(a, images.panels, options, renderer.text(), &display);
   images.sheet_ms = msSince(start);
 
   start = Clock::now();

@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "app/figures/object_display.h"
 #include "app/figures/panel.h"
 #include "app/figures/view_axes.h"
 #include "app/pipeline/analysis.h"
@@ -85,12 +86,15 @@ struct SheetImages {
 
 /// The sheet's header: object, vertices, level, nodes, fit error, kernels, best F and (with
 /// `timings`) the analysis time.
-std::vector<std::string> sheetHeader(const Analysis& analysis, bool timings);
+/// With `display`, the truncation is measured as 02-model paints it (fitTruth).
+std::vector<std::string> sheetHeader(const Analysis& analysis, bool timings,
+                                     const ObjectDisplay* display = nullptr);
 
 /// Composes drawn panels into the sheet: four columns, panels downscaled (area averaging) so
 /// that the sheet is at most options.max_sheet_width wide.
 cv::Mat composePanelSheet(const Analysis& analysis, const std::vector<cv::Mat>& panels,
-                          const FigureOptions& options, render::TextRenderer& text);
+                          const FigureOptions& options, render::TextRenderer& text,
+                          const ObjectDisplay* display = nullptr);
 
 /// Draws the twelve panels, the sheet, the overview and the candidates of `analysis`.
 SheetImages renderSheet(const Analysis& analysis, const FigureOptions& options,

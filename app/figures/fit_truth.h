@@ -4,6 +4,7 @@
 
 #include <string>
 
+#include "app/figures/object_display.h"
 #include "app/pipeline/analysis.h"
 
 namespace dk {
@@ -18,12 +19,15 @@ struct FitTruth {
   double bridge_spacings = 0;      ///< the same in node spacings
 };
 
-/// The truncation and bridging of `analysis`'s fit.
-FitTruth fitTruth(const Analysis& analysis);
+/// The truncation and bridging of `analysis`'s fit. With `display`, the truncation is the larger
+/// of the fit's own measure (samples of S) and the display vertices' distance to TR, the one
+/// 02-model paints, so that the words and the picture agree.
+FitTruth fitTruth(const Analysis& analysis, const ObjectDisplay* display = nullptr);
 
 /// One sentence naming the worst truncation and the bridging, e.g. "truncated: part of S is
 /// 0.41 input units (1.8 node spacings) from the model; 41 nodes bridge gaps, up to 2.9
-/// spacings off S". Below half a spacing a distance counts as following S.
+/// spacings off S". Below one spacing S counts as followed: a cell's sag over a curve, a cube's
+/// corner rounded off.
 std::string fitTruthText(const FitTruth& truth);
 
 }  // namespace dk

@@ -154,7 +154,7 @@ Panel modelPanel(const Analysis& a, const ObjectDisplay& d) {
       {foldedColor(), "folded nodes: " + std::to_string(q.folded_nodes)},
       {bridgingColor(), "bridging nodes and cells: " + std::to_string(q.bridging_nodes)},
       {modelWireColor(), "TR's graph"}};
-  panel.notes.push_back(fitTruthText(fitTruth(a)));
+  panel.notes.push_back(fitTruthText(fitTruth(a, &d)));
   panel.notes.push_back(
       "S coloured by its distance to TR, in input units (node spacings, sp): mean " +
       significantText(q.coverage_mean) + ", max " + significantText(q.coverage_max) +

@@ -30,11 +30,11 @@ int overviewCellSize(const OverviewLayout& layout) {
 
 cv::Mat composeOverview(const Analysis& a, const std::vector<cv::Mat>& panels,
                         const FigureOptions& options, render::TextRenderer& text,
-                        const OverviewLayout& layout) {
+                        const OverviewLayout& layout, const ObjectDisplay* display) {
   render::SheetOptions sheet;
   sheet.columns = layout.columns;
   sheet.title = "dkgrasp \u00b7 " + fileName(a.mesh_path) + " \u00b7 overview";
-  sheet.header_lines = sheetHeader(a, options.timings);
+  sheet.header_lines = sheetHeader(a, options.timings, display);
   sheet.title_size_px = std::round(1.3 * layout.text_px);
   sheet.header_size_px = layout.text_px;
   return render::composeSheet(panels, text, sheet);

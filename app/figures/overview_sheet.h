@@ -35,9 +35,9 @@ int overviewCellSize(const OverviewLayout& layout);
 
 /// The overview: `panels` (overviewPanelNames(), each drawn at overviewCellSize with the
 /// layout's text size) in rows of `layout.columns` under the sheet's header (sheetHeader,
-/// `options.timings`).
+/// `options.timings`, the truncation measured on `display` when given).
 cv::Mat composeOverview(const Analysis& analysis, const std::vector<cv::Mat>& panels,
                         const FigureOptions& options, render::TextRenderer& text,
-                        const OverviewLayout& layout = {});
+                        const OverviewLayout& layout = {}, const ObjectDisplay* display = nullptr);
 
 }  // namespace dk
