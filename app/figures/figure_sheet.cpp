@@ -290,14 +290,16 @@ cv::Mat FigureRenderer::renderPanel(const Panel& panel, int size, double text_px
 
 std::vector<std::string> sheetHeader(const Analysis& a, bool timings, const ObjectDisplay* d) {
   const FitQuality& q = a.model.fit.quality;
+  const FitTruth truth = fitTruth(a, d);
   // The two distances that can be large: nodes off the surface (bridges) and surface off the
-  // model (truncated parts). The mean node distance is about 0: nodes are projected onto S.
+  // model (truncated parts, as 02-model paints them). The mean node distance is about 0: nodes
+  // are projected onto S.
   char fit[200];
   std::snprintf(fit, sizeof fit,
                 "fit: nodes \u2264 %.3g from the surface, surface \u2264 %.3g from the model "
                 "(unit; %.3g input units)",
-                q.max_distance, q.coverage_max,
-                a.normalization.lengthToInput(std::max(q.max_distance, q.coverage_max)));
+                q.max_distance, truth.truncation_unit,
+                a.normalization.lengthToInput(std::max(q.max_distance, truth.truncation_unit)));
   std::vector<std::string> lines;
   std::string counts = std::to_string(a.mesh_input.vertexCount()) + " vertices \u00b7 " +
                        std::to_string(a.mesh_input.triangleCount()) + " triangles \u00b7 level " +
@@ -305,7 +307,7 @@ std::vector<std::string> sheetHeader(const Analysis& a, bool timings, const Obje
                        std::to_string(a.model.nodeCount()) + " nodes \u00b7 " + fit + " \u00b7 " +
                        std::to_string(a.grasps.snr.kernels.size()) + " kernels";
   lines.push_back(counts);
-  lines.push_back("fit: " + fitTruthText(fitTruth(a, d)));
+  lines.push_back("fit: " + fitTruthText(truth));
   std::string best =
       a.grasps.search.top.empty()
           ? std::string("no grasp")

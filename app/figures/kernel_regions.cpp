@@ -2,7 +2,8 @@
 
 #include <algorithm>
 #include <array>
-#include <map>
+#include <cstdint>
+#include <numeric>
 #include <string>
 
 #include "app/figures/figure_style.h"
@@ -59,31 +60,49 @@ std::vector<render::Segment> kernelRegionOutlines(const Analysis& a, const Objec
   const std::vector<int> labels = carryLabelsToFaces(d, a.grasps.snr.node_kernel);
   const render::Points& v = d.mesh.vertices;
   // The display mesh is split at creases: the copies of a vertex share its position, so edges
-  // are matched by position, not by index.
-  std::map<std::array<double, 3>, int> ids;
+  // are matched by position, not by index. Sorting (not maps) keeps this to a few tens of ms
+  // on a scan's few hundred thousand triangles.
+  std::vector<int> order(static_cast<size_t>(v.rows()));
+  std::iota(order.begin(), order.end(), 0);
+  const auto position = [&](int i) { return std::array<double, 3>{v(i, 0), v(i, 1), v(i, 2)}; };
+  std::sort(order.begin(), order.end(), [&](int i, int j) {
+    return std::make_pair(position(i), i) < std::make_pair(position(j), j);
+  });
   std::vector<int> id(static_cast<size_t>(v.rows()));
-  for (Eigen::Index i = 0; i < v.rows(); ++i)
-    id[static_cast<size_t>(i)] =
-        ids.emplace(std::array<double, 3>{v(i, 0), v(i, 1), v(i, 2)}, static_cast<int>(ids.size()))
-            .first->second;
-  std::map<std::pair<int, int>, std::pair<int, int>> edges;  // (low id, high id) -> (face, vertex)
-  std::vector<render::Segment> out;
-  const double lift = 0.002 * d.frame.radius;
+  for (size_t k = 0, next = 0; k < order.size(); ++k) {
+    if (k > 0 && position(order[k]) != position(order[k - 1])) ++next;
+    id[static_cast<size_t>(order[k])] = static_cast<int>(next);
+  }
+  struct HalfEdge {
+    std::uint64_t key;  // (low id, high id)
+    int face, from, to;
+  };
+  std::vector<HalfEdge> edges;
+  edges.reserve(static_cast<size_t>(3 * d.mesh.triangles.rows()));
   for (Eigen::Index f = 0; f < d.mesh.triangles.rows(); ++f)
     for (int c = 0; c < 3; ++c) {
       const int i = d.mesh.triangles(f, c), j = d.mesh.triangles(f, (c + 1) % 3);
-      const int a_id = id[static_cast<size_t>(i)], b_id = id[static_cast<size_t>(j)];
-      const auto key = std::minmax(a_id, b_id);
-      const auto [it, inserted] = edges.emplace(key, std::make_pair(static_cast<int>(f), i));
-      if (inserted) continue;
-      if (labels[static_cast<size_t>(it->second.first)] == labels[static_cast<size_t>(f)]) continue;
-      render::Segment s;
-      s.a = v.row(i).transpose() + lift * d.mesh.vertex_normals.row(i).transpose();
-      s.b = v.row(j).transpose() + lift * d.mesh.vertex_normals.row(j).transpose();
-      s.width = 1.0;
-      s.color = KernelPalette::outlineColor();
-      out.push_back(s);
+      const auto [lo, hi] = std::minmax(id[static_cast<size_t>(i)], id[static_cast<size_t>(j)]);
+      edges.push_back({(static_cast<std::uint64_t>(lo) << 32) | static_cast<std::uint32_t>(hi),
+                       static_cast<int>(f), i, j});
     }
+  std::sort(edges.begin(), edges.end(), [](const HalfEdge& x, const HalfEdge& y) {
+    return x.key != y.key ? x.key < y.key : x.face < y.face;
+  });
+  std::vector<render::Segment> out;
+  const double lift = 0.002 * d.frame.radius;
+  for (size_t k = 1; k < edges.size(); ++k) {
+    const HalfEdge& e = edges[k];
+    if (e.key != edges[k - 1].key || (k >= 2 && edges[k - 2].key == e.key)) continue;
+    if (labels[static_cast<size_t>(edges[k - 1].face)] == labels[static_cast<size_t>(e.face)])
+      continue;
+    render::Segment s;
+    s.a = v.row(e.from).transpose() + lift * d.mesh.vertex_normals.row(e.from).transpose();
+    s.b = v.row(e.to).transpose() + lift * d.mesh.vertex_normals.row(e.to).transpose();
+    s.width = 1.0;
+    s.color = KernelPalette::outlineColor();
+    out.push_back(s);
+  }
   return out;
 }
 
