@@ -86,6 +86,30 @@ void drawLabel(cv::Mat& image, render::TextRenderer& text, const std::string& la
   text.draw(image, label, anchor, style);
 }
 
+// A panel's table in `area` of `canvas`: as large as the area allows, up to twice the notes'
+// size `text_px`, a third of the way down.
+void drawTable(cv::Mat& canvas, const render::Table& source, const cv::Rect& area, double text_px,
+               int pad, render::TextRenderer& text) {
+  render::TableOptions table_options;
+  table_options.text_size_px = text_px;
+  table_options.body_face = render::FontFace::kMono;
+  cv::Mat table = render::renderTable(source, text, table_options);
+  const double fit =
+      std::min({2.0, 0.94 * area.width / table.cols, 0.8 * area.height / table.rows});
+  if (std::abs(fit - 1.0) > 0.02) {
+    table_options.text_size_px = std::max(6.0, std::floor(text_px * fit));
+    table = render::renderTable(source, text, table_options);
+    if (table.cols > area.width - 2 * pad || table.rows > area.height - 2 * pad) {
+      const double shrink =
+          std::min((area.width - 2.0 * pad) / table.cols, (area.height - 2.0 * pad) / table.rows);
+      cv::resize(table, table, cv::Size(), shrink, shrink, cv::INTER_AREA);
+    }
+  }
+  const int x = area.x + (area.width - table.cols) / 2;
+  const int y = area.y + std::max(pad, (area.height - table.rows) / 3);
+  table.copyTo(canvas(cv::Rect(x, y, table.cols, table.rows)));
+}
+
 }  // namespace
 
 void validate(const FigureOptions& o) {
@@ -216,31 +240,21 @@ cv::Mat FigureRenderer::renderPanel(const Panel& panel, int size, double text_px
   const int block = (rows + static_cast<int>(lines.size())) * line_height;
   const int bottom = block > 0 ? block + 2 * pad : 0;
 
-  // Room for tick labels such as "0.100 (1.6 sp)" when the type is large for the panel.
-  const int bar_width =
-      panel.color_bar ? static_cast<int>(std::lround(std::max(0.15 * size, 8.0 * text_px))) : 0;
-  const cv::Rect area(0, 0, size - bar_width, size - bottom);
+  // Views keep one frame in every panel (one camera per object, fitted to the same image
+  // size): the colour bar's column stays free whether or not the panel has a bar, and the notes
+  // get at least kNotesShare of the panel, so that 01's and 02's objects coincide. The column
+  // has room for tick labels such as "0.100 (1.6 sp)" when the type is large for the panel.
+  constexpr double kNotesShare = 0.26;
+  const bool views = !panel.table && !panel.views.empty();
+  const int bar_width = panel.color_bar || views
+                            ? static_cast<int>(std::lround(std::max(0.15 * size, 8.0 * text_px)))
+                            : 0;
+  const int reserved =
+      views ? std::max(bottom, static_cast<int>(std::lround(kNotesShare * size))) : bottom;
+  const cv::Rect area(0, 0, size - bar_width, size - reserved);
 
   if (panel.table) {
-    render::TableOptions table_options;
-    table_options.text_size_px = text_px;
-    table_options.body_face = render::FontFace::kMono;
-    cv::Mat table = render::renderTable(*panel.table, text, table_options);
-    // As large as the area allows, up to twice the notes' size.
-    const double fit =
-        std::min({2.0, 0.94 * area.width / table.cols, 0.8 * area.height / table.rows});
-    if (std::abs(fit - 1.0) > 0.02) {
-      table_options.text_size_px = std::max(6.0, std::floor(text_px * fit));
-      table = render::renderTable(*panel.table, text, table_options);
-      if (table.cols > area.width - 2 * pad || table.rows > area.height - 2 * pad) {
-        const double shrink =
-            std::min((area.width - 2.0 * pad) / table.cols, (area.height - 2.0 * pad) / table.rows);
-        cv::resize(table, table, cv::Size(), shrink, shrink, cv::INTER_AREA);
-      }
-    }
-    const int x = area.x + (area.width - table.cols) / 2;
-    const int y = area.y + std::max(pad, (area.height - table.rows) / 3);
-    table.copyTo(canvas(cv::Rect(x, y, table.cols, table.rows)));
+    drawTable(canvas, *panel.table, area, text_px, pad, text);
   } else if (!panel.views.empty()) {
     const int count = static_cast<int>(panel.views.size());
     for (int i = 0; i < count; ++i) {

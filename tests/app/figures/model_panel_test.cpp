@@ -209,6 +209,25 @@ TEST(ModelPanel, FramedAsTheInputPanel) {
     EXPECT_LE(std::abs(a.br().x - b.br().x), tolerance) << c->analysis.mesh_path;
     EXPECT_LE(std::abs(a.br().y - b.br().y), tolerance) << c->analysis.mesh_path;
     EXPECT_GE(std::max(a.width, a.height), 0.6 * kSize) << c->analysis.mesh_path;
+    // The same in the panels as the sheet draws them: views of one size whatever the colour
+    // bar and the notes (02 has a bar and more notes than 01).
+    constexpr int kPanel = 512;
+    const cv::Mat input_panel =
+        figureRenderer().renderPanel(inputPanel(c->analysis, c->display), kPanel);
+    const cv::Mat model_panel =
+        figureRenderer().renderPanel(modelPanel(c->analysis, c->display), kPanel);
+    const int title = input_panel.rows - kPanel;
+    ASSERT_EQ(model_panel.rows - kPanel, title);
+    // The views' region: under the title, left of the bar's column, above the notes.
+    const cv::Rect views(0, title, static_cast<int>(0.84 * kPanel),
+                         static_cast<int>(0.72 * kPanel));
+    const cv::Rect pa = silhouette(input_panel(views)), pb = silhouette(model_panel(views));
+    const double panel_tolerance = 0.02 * kPanel;
+    EXPECT_LE(std::abs(pa.x - pb.x), panel_tolerance) << c->analysis.mesh_path;
+    EXPECT_LE(std::abs(pa.y - pb.y), panel_tolerance) << c->analysis.mesh_path;
+    EXPECT_LE(std::abs(pa.br().x - pb.br().x), panel_tolerance) << c->analysis.mesh_path;
+    EXPECT_LE(std::abs(pa.br().y - pb.br().y), panel_tolerance) << c->analysis.mesh_path;
+    EXPECT_GE(std::max(pa.width, pa.height), 0.6 * kPanel) << c->analysis.mesh_path;
   }
 }
 
