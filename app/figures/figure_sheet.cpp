@@ -11,7 +11,9 @@
 
 #include "app/figures/figure_cameras.h"
 #include "app/figures/figure_text.h"
+#include "app/figures/fit_truth.h"
 #include "app/figures/object_display.h"
+#include "app/figures/overview_sheet.h"
 #include "app/figures/sheet_panels.h"
 #include "app/files/output_files.h"
 #include "core/util/errors.h"
@@ -84,6 +86,30 @@ void drawLabel(cv::Mat& image, render::TextRenderer& text, const std::string& la
   text.draw(image, label, anchor, style);
 }
 
+// A panel's table in `area` of `canvas`: as large as the area allows, up to twice the notes'
+// size `text_px`, a third of the way down.
+void drawTable(cv::Mat& canvas, const render::Table& source, const cv::Rect& area, double text_px,
+               int pad, render::TextRenderer& text) {
+  render::TableOptions table_options;
+  table_options.text_size_px = text_px;
+  table_options.body_face = render::FontFace::kMono;
+  cv::Mat table = render::renderTable(source, text, table_options);
+  const double fit =
+      std::min({2.0, 0.94 * area.width / table.cols, 0.8 * area.height / table.rows});
+  if (std::abs(fit - 1.0) > 0.02) {
+    table_options.text_size_px = std::max(6.0, std::floor(text_px * fit));
+    table = render::renderTable(source, text, table_options);
+    if (table.cols > area.width - 2 * pad || table.rows > area.height - 2 * pad) {
+      const double shrink =
+          std::min((area.width - 2.0 * pad) / table.cols, (area.height - 2.0 * pad) / table.rows);
+      cv::resize(table, table, cv::Size(), shrink, shrink, cv::INTER_AREA);
+    }
+  }
+  const int x = area.x + (area.width - table.cols) / 2;
+  const int y = area.y + std::max(pad, (area.height - table.rows) / 3);
+  table.copyTo(canvas(cv::Rect(x, y, table.cols, table.rows)));
+}
+
 }  // namespace
 
 void validate(const FigureOptions& o) {
@@ -133,8 +159,8 @@ cv::Mat FigureRenderer::renderView(const PanelView& view, int w, int h, double t
   style.v_align = render::VAlign::kTop;
   const render::Camera camera = fitCamera(view.camera, view.fit_points, w, h);
   cv::Mat image = renderer_->render(view.scene, camera, w, h);
-  const int marker = std::max(4, static_cast<int>(std::lround(0.011 * std::min(w, h))));
   for (const SceneMarker& m : view.markers) {
+    const int marker = std::max(3, static_cast<int>(std::lround(0.011 * m.scale * std::min(w, h))));
     const render::ScreenPoint s = camera.project(m.p_unit, w, h);
     if (s.depth <= 0) continue;
     // Fixed-point centre (4 fractional bits) so that the disc sits where the point falls.
@@ -166,10 +192,10 @@ cv::Mat FigureRenderer::renderView(const PanelView& view, int w, int h, double t
   return image;
 }
 
-cv::Mat FigureRenderer::renderPanel(const Panel& panel, int size) {
+cv::Mat FigureRenderer::renderPanel(const Panel& panel, int size, double text_px) {
   render::TextRenderer& text = *text_;
   cv::Mat canvas(size, size, CV_8UC3, cv::Scalar(255, 255, 255));
-  const double text_px = std::max(10.0, std::round(size / 50.0));
+  if (!(text_px > 0)) text_px = std::max(10.0, std::round(size / 50.0));
   const int pad = std::max(4, static_cast<int>(std::lround(0.014 * size)));
   render::TextStyle style;
   style.size_px = text_px;
@@ -214,29 +240,21 @@ cv::Mat FigureRenderer::renderPanel(const Panel& panel, int size) {
   const int block = (rows + static_cast<int>(lines.size())) * line_height;
   const int bottom = block > 0 ? block + 2 * pad : 0;
 
-  const int bar_width = panel.color_bar ? static_cast<int>(std::lround(0.15 * size)) : 0;
-  const cv::Rect area(0, 0, size - bar_width, size - bottom);
+  // Views keep one frame in every panel (one camera per object, fitted to the same image
+  // size): the colour bar's column stays free whether or not the panel has a bar, and the notes
+  // get at least kNotesShare of the panel, so that 01's and 02's objects coincide. The column
+  // has room for tick labels such as "0.100 (1.6 sp)" when the type is large for the panel.
+  constexpr double kNotesShare = 0.26;
+  const bool views = !panel.table && !panel.views.empty();
+  const int bar_width = panel.color_bar || views
+                            ? static_cast<int>(std::lround(std::max(0.15 * size, 8.0 * text_px)))
+                            : 0;
+  const int reserved =
+      views ? std::max(bottom, static_cast<int>(std::lround(kNotesShare * size))) : bottom;
+  const cv::Rect area(0, 0, size - bar_width, size - reserved);
 
   if (panel.table) {
-    render::TableOptions table_options;
-    table_options.text_size_px = text_px;
-    table_options.body_face = render::FontFace::kMono;
-    cv::Mat table = render::renderTable(*panel.table, text, table_options);
-    // As large as the area allows, up to twice the notes' size.
-    const double fit =
-        std::min({2.0, 0.94 * area.width / table.cols, 0.8 * area.height / table.rows});
-    if (std::abs(fit - 1.0) > 0.02) {
-      table_options.text_size_px = std::max(6.0, std::floor(text_px * fit));
-      table = render::renderTable(*panel.table, text, table_options);
-      if (table.cols > area.width - 2 * pad || table.rows > area.height - 2 * pad) {
-        const double shrink =
-            std::min((area.width - 2.0 * pad) / table.cols, (area.height - 2.0 * pad) / table.rows);
-        cv::resize(table, table, cv::Size(), shrink, shrink, cv::INTER_AREA);
-      }
-    }
-    const int x = area.x + (area.width - table.cols) / 2;
-    const int y = area.y + std::max(pad, (area.height - table.rows) / 3);
-    table.copyTo(canvas(cv::Rect(x, y, table.cols, table.rows)));
+    drawTable(canvas, *panel.table, area, text_px, pad, text);
   } else if (!panel.views.empty()) {
     const int count = static_cast<int>(panel.views.size());
     for (int i = 0; i < count; ++i) {
@@ -280,20 +298,22 @@ cv::Mat FigureRenderer::renderPanel(const Panel& panel, int size) {
   }
 
   render::TitleBarOptions title;
-  title.text_size_px = std::max(12.0, std::round(size / 34.0));
+  title.text_size_px = std::max({12.0, std::round(size / 34.0), 1.2 * text_px});
   return render::addTitleBar(canvas, panel.title, text, title);
 }
 
-std::vector<std::string> sheetHeader(const Analysis& a, bool timings) {
+std::vector<std::string> sheetHeader(const Analysis& a, bool timings, const ObjectDisplay* d) {
   const FitQuality& q = a.model.fit.quality;
+  const FitTruth truth = fitTruth(a, d);
   // The two distances that can be large: nodes off the surface (bridges) and surface off the
-  // model (truncated parts). The mean node distance is about 0: nodes are projected onto S.
+  // model (truncated parts, as 02-model paints them). The mean node distance is about 0: nodes
+  // are projected onto S.
   char fit[200];
   std::snprintf(fit, sizeof fit,
                 "fit: nodes \u2264 %.3g from the surface, surface \u2264 %.3g from the model "
                 "(unit; %.3g input units)",
-                q.max_distance, q.coverage_max,
-                a.normalization.lengthToInput(std::max(q.max_distance, q.coverage_max)));
+                q.max_distance, truth.truncation_unit,
+                a.normalization.lengthToInput(std::max(q.max_distance, truth.truncation_unit)));
   std::vector<std::string> lines;
   std::string counts = std::to_string(a.mesh_input.vertexCount()) + " vertices \u00b7 " +
                        std::to_string(a.mesh_input.triangleCount()) + " triangles \u00b7 level " +
@@ -301,6 +321,7 @@ std::vector<std::string> sheetHeader(const Analysis& a, bool timings) {
                        std::to_string(a.model.nodeCount()) + " nodes \u00b7 " + fit + " \u00b7 " +
                        std::to_string(a.grasps.snr.kernels.size()) + " kernels";
   lines.push_back(counts);
+  lines.push_back("fit: " + fitTruthText(truth));
   std::string best =
       a.grasps.search.top.empty()
           ? std::string("no grasp")
@@ -320,12 +341,13 @@ std::vector<std::string> sheetHeader(const Analysis& a, bool timings) {
 }
 
 cv::Mat composePanelSheet(const Analysis& a, const std::vector<cv::Mat>& panels,
-                          const FigureOptions& options, render::TextRenderer& text) {
+                          const FigureOptions& options, render::TextRenderer& text,
+                          const ObjectDisplay* display) {
   constexpr int kColumns = 4;
   render::SheetOptions layout;
   layout.columns = kColumns;
   layout.title = "dkgrasp \u00b7 " + fileName(a.mesh_path);
-  layout.header_lines = sheetHeader(a, options.timings);
+  layout.header_lines = sheetHeader(a, options.timings, display);
   int widest = 0;
   for (const cv::Mat& p : panels) widest = std::max(widest, p.cols);
   const int grid_limit =
@@ -359,18 +381,33 @@ SheetImages renderSheet(const Analysis& a, const FigureOptions& options, FigureR
   images.display_ms = msSince(start);
 
   start = Clock::now();
-  // One panel at a time, so that only one scene is alive.
+  // One panel at a time, so that only one scene is alive; the overview's are drawn a second
+  // time at its size while their scene is at hand.
+  const OverviewLayout overview;
+  std::vector<cv::Mat> overview_panels;
+  double overview_ms = 0;
   for (const std::function<Panel()>& build : sheetPanelBuilders(a, display)) {
     const auto panel_start = Clock::now();
     const Panel panel = build();
     images.panel_names.push_back(panel.name);
     images.panels.push_back(renderer.renderPanel(panel, options.panel_size));
     images.panel_ms.push_back(msSince(panel_start));
+    if (inOverview(panel.name)) {
+      const auto overview_start = Clock::now();
+      overview_panels.push_back(
+          renderer.renderPanel(panel, overviewCellSize(overview), overview.text_px));
+      overview_ms += msSince(overview_start);
+    }
   }
-  images.panels_ms = msSince(start);
+  images.panels_ms = msSince(start) - overview_ms;
 
   start = Clock::now();
-  images.sheet = composePanelSheet(a, images.panels, options, renderer.text());
+  images.overview =
+      composeOverview(a, overview_panels, options, renderer.text(), overview, &display);
+  images.overview_ms = overview_ms + msSince(start);
+
+  start = Clock::now();
+  images.sheet = composePanelSheet(a, images.panels, options, renderer.text(), &display);
   images.sheet_ms = msSince(start);
 
   start = Clock::now();
@@ -394,6 +431,10 @@ std::vector<EncodedFile> encodeSheet(const SheetImages& images) {
     std::snprintf(name, sizeof name, "rank-%02d.png", static_cast<int>(i) + 1);
     files.push_back({std::filesystem::path("candidates") / name, {}});
     sources.push_back(&images.candidates[i]);
+  }
+  if (!images.overview.empty()) {
+    files.push_back({"overview.png", {}});
+    sources.push_back(&images.overview);
   }
   files.push_back({"sheet.png", {}});
   sources.push_back(&images.sheet);
