@@ -19,6 +19,18 @@ namespace dk {
 
 namespace {
 
+// DIR/score.json, written atomically, then the warnings and the file's path.
+int writeScoreJson(const ScoreCommandOptions& options, const Analysis& analysis,
+                   const std::string& text) {
+  const std::filesystem::path dir =
+      options.out_dir.empty() ? defaultOutputDir(options.analysis.mesh_path) : options.out_dir;
+  ensureDirectory(dir);
+  writeFileAtomically(dir / "score.json", text);
+  printWarnings(analysis);
+  std::cout << (dir / "score.json").string() << "\n";
+  return 0;
+}
+
 int runPoseScore(const ScoreCommandOptions& options) {
   validate(options.analysis);
   if (options.analysis.gripper == "none")
@@ -30,13 +42,7 @@ int runPoseScore(const ScoreCommandOptions& options) {
   const std::string text = dumpJson(poseScoresToJson(
       analysis, options.poses_path,
       options.convention == PoseConvention::kAcronymPanda ? "acronym-panda" : "dkgrasp", scores));
-  const std::filesystem::path dir =
-      options.out_dir.empty() ? defaultOutputDir(options.analysis.mesh_path) : options.out_dir;
-  ensureDirectory(dir);
-  writeFileAtomically(dir / "score.json", text);
-  printWarnings(analysis);
-  std::cout << (dir / "score.json").string() << "\n";
-  return 0;
+  return writeScoreJson(options, analysis, text);
 }
 
 }  // namespace
@@ -51,13 +57,7 @@ int runScore(const ScoreCommandOptions& options) {
   if (pairs.empty()) analysis.warnings.push_back(options.pairs_path + ": no pairs to score");
   const std::vector<PairScore> scores = scoreContactPairs(analysis, pairs);
   const std::string text = dumpJson(scoresToJson(analysis, options.pairs_path, scores));
-  const std::filesystem::path dir =
-      options.out_dir.empty() ? defaultOutputDir(options.analysis.mesh_path) : options.out_dir;
-  ensureDirectory(dir);
-  writeFileAtomically(dir / "score.json", text);
-  printWarnings(analysis);
-  std::cout << (dir / "score.json").string() << "\n";
-  return 0;
+  return writeScoreJson(options, analysis, text);
 }
 
 void addScoreCommand(CommandLine& cli) {

@@ -12,6 +12,7 @@
 #include <optional>
 #include <string_view>
 
+#include "app/files/csv_fields.h"
 #include "core/util/errors.h"
 
 namespace dk {
@@ -22,23 +23,6 @@ constexpr std::string_view kHeader = "px,py,pz,qx,qy,qz";
 
 [[noreturn]] void fail(const std::string& name, size_t line, const std::string& problem) {
   throw InputError(name, "line " + std::to_string(line) + ": " + problem);
-}
-
-std::string_view trimmed(std::string_view s) {
-  const auto blank = [](char c) { return c == ' ' || c == '\t' || c == '\r'; };
-  while (!s.empty() && blank(s.front())) s.remove_prefix(1);
-  while (!s.empty() && blank(s.back())) s.remove_suffix(1);
-  return s;
-}
-
-// The field as a double, or nothing unless the whole field is one number (a leading '+' is
-// allowed; NaN and Inf parse, and are refused by the caller).
-std::optional<double> number(std::string_view field) {
-  if (field.size() > 1 && field.front() == '+') field.remove_prefix(1);
-  double value = 0.0;
-  const auto [end, error] = std::from_chars(field.data(), field.data() + field.size(), value);
-  if (error != std::errc() || end != field.data() + field.size() || field.empty()) return {};
-  return value;
 }
 
 std::vector<ContactPair> parseCsv(std::string_view text, const std::string& name) {
@@ -59,14 +43,14 @@ std::vector<ContactPair> parseCsv(std::string_view text, const std::string& name
       header = true;
       continue;
     }
-    if (trimmed(row).empty()) continue;
+    if (trimmedField(row).empty()) continue;
     std::array<double, 6> values{};
     size_t field = 0;
     while (true) {
       const size_t comma = row.find(',');
-      const std::string_view cell = trimmed(row.substr(0, comma));
+      const std::string_view cell = trimmedField(row.substr(0, comma));
       if (field == 6) fail(name, line, "more than 6 comma-separated fields");
-      const std::optional<double> value = number(cell);
+      const std::optional<double> value = csvNumber(cell);
       if (!value) fail(name, line, "field " + std::to_string(field + 1) + " is not a number");
       if (!std::isfinite(*value))
         fail(name, line, "field " + std::to_string(field + 1) + " is not finite");

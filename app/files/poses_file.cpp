@@ -8,37 +8,13 @@
 #include <optional>
 #include <string_view>
 
+#include "app/files/csv_fields.h"
 #include "core/io/mesh_file_reading.h"
 #include "core/util/errors.h"
 
 namespace dk {
 
 namespace {
-
-std::string_view trimmed(std::string_view s) {
-  const auto blank = [](char c) { return c == ' ' || c == '\t' || c == '\r'; };
-  while (!s.empty() && blank(s.front())) s.remove_prefix(1);
-  while (!s.empty() && blank(s.back())) s.remove_suffix(1);
-  return s;
-}
-
-std::vector<std::string_view> fields(std::string_view row) {
-  std::vector<std::string_view> out;
-  while (true) {
-    const size_t comma = row.find(',');
-    out.push_back(trimmed(row.substr(0, comma)));
-    if (comma == std::string_view::npos) return out;
-    row.remove_prefix(comma + 1);
-  }
-}
-
-std::optional<double> number(std::string_view field) {
-  if (field.size() > 1 && field.front() == '+') field.remove_prefix(1);
-  double value = 0.0;
-  const auto [end, error] = std::from_chars(field.data(), field.data() + field.size(), value);
-  if (error != std::errc() || end != field.data() + field.size() || field.empty()) return {};
-  return value;
-}
 
 // Empty if T is a rigid motion, else what is wrong.
 std::string rigidProblem(const Eigen::Matrix4d& T) {
@@ -67,7 +43,7 @@ std::vector<GripperPose> parseCsv(std::string_view text, const std::string& name
     };
     if (!header) {
       if (row.substr(0, 3) == "\xEF\xBB\xBF") row.remove_prefix(3);
-      const std::vector<std::string_view> names = fields(row);
+      const std::vector<std::string_view> names = csvFields(row);
       width = names.size();
       for (size_t i = 0; i < names.size(); ++i)
         for (int k = 0; k < 16; ++k)
@@ -80,14 +56,14 @@ std::vector<GripperPose> parseCsv(std::string_view text, const std::string& name
       header = true;
       continue;
     }
-    if (trimmed(row).empty()) continue;
-    const std::vector<std::string_view> cells = fields(row);
+    if (trimmedField(row).empty()) continue;
+    const std::vector<std::string_view> cells = csvFields(row);
     if (cells.size() != width)
       fail("expected " + std::to_string(width) + " fields, got " + std::to_string(cells.size()));
     GripperPose pose;
     pose.line = static_cast<int>(line);
     for (int k = 0; k < 16; ++k) {
-      const std::optional<double> v = number(cells[static_cast<size_t>(column[k])]);
+      const std::optional<double> v = csvNumber(cells[static_cast<size_t>(column[k])]);
       if (!v) fail("T" + std::to_string(k / 4) + std::to_string(k % 4) + " is not a number");
       pose.pose(k / 4, k % 4) = *v;
     }
