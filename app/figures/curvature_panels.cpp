@@ -99,7 +99,7 @@ Panel safetyWavefrontsPanel(const Analysis& a, const ObjectDisplay& d) {
     panel.views.push_back(std::move(view));
   }
   if (closest) {
-    panel.title = "No grasp: wave-fronts of the closest pair (Fig. 9)";
+    panel.title = "Closest pair's wave-fronts (Fig. 9)";
     panel.notes.push_back(noGraspNote(a));
     panel.notes.push_back(rejectedPairNote(a, g, closest->nonzero_product));
   }

@@ -181,8 +181,14 @@ cv::Mat FigureRenderer::renderView(const PanelView& view, int w, int h, double t
     render::TextStyle caption = style;
     caption.size_px = 0.9 * text_px;
     caption.color = Rgb(0.3f, 0.3f, 0.3f);
-    const render::TextExtent extent = text.measure(view.caption, caption);
+    render::TextExtent extent = text.measure(view.caption, caption);
     const int margin = pad / 3;
+    // A caption wider than its view is set smaller rather than cut off.
+    const int room = w - pad - 2 * margin;
+    if (extent.width > room && room > 0) {
+      caption.size_px *= static_cast<double>(room) / extent.width;
+      extent = text.measure(view.caption, caption);
+    }
     cv::Mat box = image(cv::Rect(0, 0, std::min(w, extent.width + pad + 2 * margin),
                                  std::min(h, extent.height() + pad + 2 * margin)));
     cv::addWeighted(box, 0.25, cv::Mat(box.size(), box.type(), cv::Scalar(255, 255, 255)), 0.75,

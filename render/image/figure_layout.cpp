@@ -46,7 +46,11 @@ cv::Mat addTitleBar(const cv::Mat& panel, std::string_view title, TextRenderer& 
   style.h_align = options.align;
   style.v_align = VAlign::kMiddle;
   const TextExtent extent = text.measure(title, style);
+  // The bar keeps the height of the full size, so that the panels of one sheet stay one size;
+  // a title wider than its panel is set smaller in it rather than cut at both ends.
   const int bar_height = extent.height() + toPixels(0.6 * size);
+  const double room = bgr.cols - size;
+  if (extent.width > room && extent.width > 0) style.size_px = size * room / extent.width;
   cv::Mat out(bgr.rows + bar_height, bgr.cols, CV_8UC3, bgrScalar(options.background));
   bgr.copyTo(out(cv::Rect(0, bar_height, bgr.cols, bgr.rows)));
   const double pad = 0.5 * size;

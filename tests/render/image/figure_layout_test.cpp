@@ -27,6 +27,22 @@ TEST(FigureLayout, TitleBarSitsAboveThePanel) {
             100);
 }
 
+// A title too long for its panel is set smaller, so no ink reaches the bar's outer edges (the
+// overview's 620 px panels cut "No grasp: wave-fronts of the closest pair" at both ends).
+TEST(FigureLayout, ALongTitleIsShrunkToFitItsBar) {
+  TextRenderer text;
+  const cv::Mat panel = solid(200, 100, {200, 120, 40});
+  const cv::Mat titled = addTitleBar(
+      panel, "A title far too long for a panel of two hundred pixels, centred on it", text);
+  ASSERT_EQ(titled.cols, 200);
+  const int bar = titled.rows - 100;
+  const cv::Mat ink =
+      testing::foregroundMask(titled(cv::Rect(0, 0, 200, bar)), {235, 235, 235}, 60);
+  EXPECT_GT(cv::countNonZero(ink), 50);
+  EXPECT_EQ(cv::countNonZero(ink(cv::Rect(0, 0, 3, bar))), 0);
+  EXPECT_EQ(cv::countNonZero(ink(cv::Rect(197, 0, 3, bar))), 0);
+}
+
 TEST(FigureLayout, SheetPlacesPanelsInAGridUnderTheHeader) {
   TextRenderer text;
   std::vector<cv::Mat> panels;
