@@ -181,19 +181,23 @@ cv::Mat FigureRenderer::renderView(const PanelView& view, int w, int h, double t
     render::TextStyle caption = style;
     caption.size_px = 0.9 * text_px;
     caption.color = Rgb(0.3f, 0.3f, 0.3f);
-    render::TextExtent extent = text.measure(view.caption, caption);
     const int margin = pad / 3;
-    // A caption wider than its view is set smaller rather than cut off.
+    // A caption wider than its view breaks into lines, and only a word wider than the view
+    // is set smaller: nothing is cut off.
     const int room = w - pad - 2 * margin;
+    std::string lines;
+    for (const std::string& line : wrap(text, view.caption, caption, room))
+      lines += (lines.empty() ? "" : "\n") + line;
+    render::TextExtent extent = text.measure(lines, caption);
     if (extent.width > room && room > 0) {
       caption.size_px *= static_cast<double>(room) / extent.width;
-      extent = text.measure(view.caption, caption);
+      extent = text.measure(lines, caption);
     }
     cv::Mat box = image(cv::Rect(0, 0, std::min(w, extent.width + pad + 2 * margin),
                                  std::min(h, extent.height() + pad + 2 * margin)));
     cv::addWeighted(box, 0.25, cv::Mat(box.size(), box.type(), cv::Scalar(255, 255, 255)), 0.75,
                     0.0, box);
-    text.draw(image, view.caption, cv::Point2d(pad / 2 + margin, pad / 2 + margin), caption);
+    text.draw(image, lines, cv::Point2d(pad / 2 + margin, pad / 2 + margin), caption);
   }
   return image;
 }
