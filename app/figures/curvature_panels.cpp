@@ -101,7 +101,7 @@ Panel safetyWavefrontsPanel(const Analysis& a, const ObjectDisplay& d) {
   if (closest) {
     panel.title = "Closest pair's wave-fronts (Fig. 9)";
     panel.notes.push_back(noGraspNote(a));
-    panel.notes.push_back(rejectedPairNote(a, g, closest->nonzero_product));
+    panel.notes.push_back(rejectedPairNote(a, *closest));
   }
   panel.color_bar = safetyOrderBar(max_order);
   panel.legend = {{lastCompleteColor(), "WF_jmax: last complete"},

@@ -80,17 +80,32 @@ std::string zeroFactorsText(const PairFactors& f) {
   return text;
 }
 
-std::string rejectedPairNote(const Analysis& a, const Grasp& g, double nonzero_product) {
+std::string rejectedPairNote(const Analysis& a, const RejectedPair& closest) {
+  const Grasp& g = closest.pair;
   const auto& kernel = a.grasps.snr.node_kernel;
+  const std::string pair = "closest pair: P node " + std::to_string(g.p) + " (" +
+                           kernelName(kernel[static_cast<size_t>(g.p)]) + "), Q node " +
+                           std::to_string(g.q) + " (" +
+                           kernelName(kernel[static_cast<size_t>(g.q)]) + "); ";
+  if (closest.by == RejectedBy::kWidth) {
+    const double width =
+        (a.grasps.field.positions.row(g.p) - a.grasps.field.positions.row(g.q)).norm();
+    return pair + "F = " + qualityText(g.quality.quality) +
+           ", but |PQ| = " + significantText(a.normalization.lengthToInput(width), 4) +
+           " is wider than the opening (" +
+           significantText(a.normalization.lengthToInput(a.grasp_options.search.max_width), 4) +
+           ", input units)";
+  }
+  if (closest.by == RejectedBy::kGripper)
+    return pair + "F = " + qualityText(g.quality.quality) +
+           ", but the gripper check found no free approach";
   const PairFeatures& x = g.quality.features;
   std::string why = zeroFactorsText(g.quality.factors);
   if (!(g.quality.factors.rho > 0)) why += " (\u03c1 = " + significantText(x.rho) + ")";
   if (!(g.quality.factors.tau > 0)) why += " (normals not opposed within the friction cone)";
   if (!(g.quality.factors.lambda > 0)) why += " (\u03bb = " + fixedText(x.lambda, 3) + ")";
-  return "closest pair: P node " + std::to_string(g.p) + " (" +
-         kernelName(kernel[static_cast<size_t>(g.p)]) + "), Q node " + std::to_string(g.q) + " (" +
-         kernelName(kernel[static_cast<size_t>(g.q)]) + "); F = 0 by " + why +
-         "; its other factors give " + qualityText(nonzero_product);
+  return pair + "F = 0 by " + why + "; its other factors give " +
+         qualityText(closest.nonzero_product);
 }
 
 std::string factorLine(const PairQuality& q) {

@@ -4,6 +4,7 @@
 
 #include <string>
 
+#include "core/grasp/closest_rejected_pair.h"
 #include "core/grasp/grasp_search.h"
 #include "core/grasp/pair_features.h"
 
@@ -23,8 +24,9 @@ std::string qualityText(double quality, int decimals = 3);
 std::string zeroFactorsText(const PairFactors& factors);
 
 /// A sentence on the pair nearest to a grasp when there is none: "closest pair: P node 12 (k3),
-/// Q node 40 (k5); F = 0 by Fρ = 0 (ρ = 0); its other factors give 0.41".
-std::string rejectedPairNote(const Analysis& analysis, const Grasp& pair, double nonzero_product);
+/// Q node 40 (k5); F = 0 by Fρ = 0 (ρ = 0); its other factors give 0.41", or what rejected a
+/// pair with F > 0 (the opening, the gripper).
+std::string rejectedPairNote(const Analysis& analysis, const RejectedPair& closest);
 
 /// `s` with a leading '-' replaced by a true minus sign (U+2212).
 std::string withTrueMinus(std::string s);

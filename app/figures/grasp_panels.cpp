@@ -116,7 +116,7 @@ Panel bestGraspPanel(const Analysis& a, const ObjectDisplay& d) {
                     {lighten(palette.color(kp), 0.35f), "P's region " + kernelName(kp)},
                     {lighten(palette.color(kq), 0.35f), "Q's region " + kernelName(kq)}};
     panel.notes.push_back(noGraspNote(a));
-    panel.notes.push_back(rejectedPairNote(a, g, closest->nonzero_product));
+    panel.notes.push_back(rejectedPairNote(a, *closest));
     panel.notes.push_back(factorLine(g.quality));
     panel.notes.push_back(featureLine(g.quality.features));
     return panel;
@@ -201,7 +201,7 @@ Panel rankingPanel(const Analysis& a, const ObjectDisplay& d) {
                             kernelName(kernel[static_cast<size_t>(g.p)]) + "\u2013" +
                                 kernelName(kernel[static_cast<size_t>(g.q)]),
                             significantText(a.normalization.lengthToInput(width), 4)});
-      panel.notes.push_back(rejectedPairNote(a, g, closest->nonzero_product));
+      panel.notes.push_back(rejectedPairNote(a, *closest));
     }
   }
   panel.table = table;

@@ -116,7 +116,8 @@ ObjectDisplay prepareObjectDisplay(const Analysis& a, const ViewAxes& axes) {
   d.mesh.color = objectColor();
   frameObject(a.mesh_unit, d);
   if (a.grasps.search.top.empty())
-    d.closest_rejected = closestRejectedPair(a.grasps.field, a.grasp_options.quality);
+    d.closest_rejected =
+        closestRejectedPair(a.grasps.field, a.grasp_options.quality, a.grasp_options.search);
 
   d.cover_distance = node_spacing;
   const int vertices = static_cast<int>(d.mesh.vertices.rows());
