@@ -70,7 +70,8 @@ Panel graspPanel(const Analysis& a, const ObjectDisplay& d, int rank) {
                   {lighten(palette.color(kp), 0.35f), "P's region " + kernelName(kp)},
                   {lighten(palette.color(kq), 0.35f), "Q's region " + kernelName(kq)},
                   {normalColor(), "normals"},
-                  {gripperColor(), "gripper (opened)"},
+                  {gripperColor(), a.gripper ? a.gripper->name + " gripper, as checked"
+                                             : std::string("gripper (opened)")},
                   {render::viridis(0.5), "safety rings WF\u2081\u2026"},
                   {lastCompleteColor(), "WF_jmax (last complete)"}};
   return panel;

@@ -18,10 +18,18 @@ namespace {
 
 using Vec3 = Eigen::Vector3d;
 
-// The hand's box corners and the normals' tips among the glyphs added from `first_hand` and
-// `first_arrow` on, so that views can fit them.
-render::Points glyphFitPoints(const render::Scene& scene, size_t first_hand, size_t first_arrow) {
+// The hand's box corners and the normals' tips among the glyphs added from `first_hand`,
+// `first_box` and `first_arrow` on, so that views can fit them.
+render::Points glyphFitPoints(const render::Scene& scene, size_t first_hand, size_t first_box,
+                              size_t first_arrow) {
   std::vector<Vec3> extra;
+  for (size_t i = first_box; i < scene.boxes.size(); ++i) {
+    const render::Box& box = scene.boxes[i];
+    for (int corner = 0; corner < 8; ++corner) {
+      const Vec3 signs((corner & 1) ? 1 : -1, (corner & 2) ? 1 : -1, (corner & 4) ? 1 : -1);
+      extra.push_back(box.center + box.axes * signs.cwiseProduct(box.half_extents));
+    }
+  }
   for (size_t i = first_hand; i < scene.grippers.size(); ++i)
     for (const render::OrientedBox& box : render::gripperBoxes(scene.grippers[i]))
       for (int corner = 0; corner < 8; ++corner) {
@@ -36,6 +44,28 @@ render::Points glyphFitPoints(const render::Scene& scene, size_t first_hand, siz
   for (size_t i = 0; i < extra.size(); ++i)
     points.row(static_cast<Eigen::Index>(i)) = extra[i].transpose();
   return points;
+}
+
+// The gripper the search checked for the pair (p, q) at the pose it chose, as boxes in the unit
+// frame; empty without a gripper or a collision-free approach.
+std::vector<render::Box> checkedHand(const Analysis& a, const Grasp& g) {
+  if (!a.gripper) return {};
+  const auto found = a.approaches.find({std::min(g.p, g.q), std::max(g.p, g.q)});
+  if (found == a.approaches.end() || !found->second.found()) return {};
+  const GraspApproach& approach = found->second;
+  const ParallelGripper hand = a.gripper->scaled(a.normalization.scale / a.metres_per_unit);
+  const Eigen::Matrix3d rotation = approach.pose.topLeftCorner<3, 3>();
+  const Vec3 origin = approach.pose.topRightCorner<3, 1>();
+  std::vector<render::Box> boxes;
+  for (const AxisBox& part : gripperBoxes(hand, approach.opening)) {
+    render::Box box;
+    box.center = origin + rotation * part.centre();
+    box.axes = rotation;
+    box.half_extents = 0.5 * (part.hi - part.lo);
+    box.color = gripperColor();
+    boxes.push_back(box);
+  }
+  return boxes;
 }
 
 }  // namespace
@@ -106,6 +136,16 @@ GraspPose graspPose(const Analysis& a, const ObjectDisplay& d, const Grasp& g) {
       pose.finger_depth = depth;
     }
   }
+  pose.checked_hand = checkedHand(a, g);
+  if (!pose.checked_hand.empty()) {
+    // The hand moves in along z of G, the approach it was checked at, and is seen along y of G
+    // (from the side nearer the object views), so its fingers stand apart on either contact.
+    const Eigen::Matrix3d& frame = pose.checked_hand.front().axes;
+    pose.approach = frame.col(2);
+    pose.view_direction =
+        frame.col(1).dot(pose.view_direction) >= 0 ? Vec3(frame.col(1)) : Vec3(-frame.col(1));
+    pose.image_up = imageUpFor(pose.view_direction, d.axes);
+  }
   return pose;
 }
 
@@ -130,7 +170,9 @@ void addGraspGlyphs(render::Scene& scene, const GraspPose& pose, double contact_
   line.width_unit = render::WidthUnit::kWorld;
   line.color = pqLineColor();
   scene.segments.push_back(line);
-  if (with_gripper) {
+  if (with_gripper && !pose.checked_hand.empty()) {
+    scene.boxes.insert(scene.boxes.end(), pose.checked_hand.begin(), pose.checked_hand.end());
+  } else if (with_gripper) {
     const Vec3 along = (pose.q - pose.p).normalized();
     render::ParallelGripper hand;
     hand.p = pose.p - pose.opening * along;
@@ -151,7 +193,8 @@ GraspLayer addGraspLayer(render::Scene& scene, const Analysis& a, const ObjectDi
                             std::to_string(top.size()));
   const Grasp& g = top[static_cast<size_t>(rank - 1)];
   const GraspPose pose = graspPose(a, d, g);
-  const size_t first_hand = scene.grippers.size(), first_arrow = scene.arrows.size();
+  const size_t first_hand = scene.grippers.size(), first_box = scene.boxes.size(),
+               first_arrow = scene.arrows.size();
   const double contact_radius = 0.035 * d.frame.radius;
   addGraspGlyphs(scene, pose, contact_radius, contactColor(), true);
   if (safety_rings) {
@@ -165,7 +208,7 @@ GraspLayer addGraspLayer(render::Scene& scene, const Analysis& a, const ObjectDi
   layer.approach = pose.approach;
   layer.view_direction = pose.view_direction;
   layer.image_up = pose.image_up;
-  layer.fit_points = glyphFitPoints(scene, first_hand, first_arrow);
+  layer.fit_points = glyphFitPoints(scene, first_hand, first_box, first_arrow);
   return layer;
 }
 

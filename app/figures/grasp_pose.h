@@ -3,6 +3,7 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <vector>
 
 #include "app/figures/object_display.h"
 #include "app/pipeline/analysis.h"
@@ -23,14 +24,17 @@ struct GraspPose {
   double finger_width = 0;         ///< the gripper's, or 8% of the object's framing radius
   double finger_depth = 0;         ///< the gripper's, or enough to reach past the object
   double opening = 0;              ///< how far the hand is drawn opened on each side
+  /// With --gripper: the gripper the search checked, at the approach it chose, opened to the
+  /// pair's width plus its margin (fingers at P and Q, palm). Empty: the schematic hand.
+  std::vector<render::Box> checked_hand;
 };
 
 /// The pose of grasp `grasp` on `display`'s object.
 GraspPose graspPose(const Analysis& analysis, const ObjectDisplay& display, const Grasp& grasp);
 
 /// Adds the grasp's glyphs to `scene`: contact spheres of `contact_radius` in `contact`,
-/// normals, the line PQ and (`with_gripper`) the hand, opened slightly so that the contacts
-/// stay in sight (the pre-grasp pose).
+/// normals, the line PQ and (`with_gripper`) the hand: the checked gripper when there is one,
+/// else a schematic opened slightly so that the contacts stay in sight (the pre-grasp pose).
 void addGraspGlyphs(render::Scene& scene, const GraspPose& pose, double contact_radius,
                     const render::Rgb& contact, bool with_gripper);
 

@@ -86,6 +86,12 @@ BoundingSphere boundingSphere(const Scene& scene) {
       bounds.add(gripper.q);
     }
   }
+  for (const Box& box : scene.boxes)
+    for (int corner = 0; corner < 8; ++corner) {
+      const Eigen::Vector3d signs((corner & 1) ? 1 : -1, (corner & 2) ? 1 : -1,
+                                  (corner & 4) ? 1 : -1);
+      bounds.add(box.center + box.axes * signs.cwiseProduct(box.half_extents));
+    }
   for (const Point& point : scene.points) bounds.add(point.position);
   return bounds.sphere();
 }

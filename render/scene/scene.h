@@ -95,6 +95,14 @@ struct Point {
   Rgb color{0.1f, 0.1f, 0.1f};                         ///< colour
 };
 
+/// A solid box: a part of a gripper as it was checked, at its pose.
+struct Box {
+  Eigen::Vector3d center = Eigen::Vector3d::Zero();        ///< world frame
+  Eigen::Matrix3d axes = Eigen::Matrix3d::Identity();      ///< unit edge directions, as columns
+  Eigen::Vector3d half_extents = Eigen::Vector3d::Zero();  ///< half edge lengths along `axes`
+  Rgb color{0.35f, 0.35f, 0.4f};                           ///< colour
+};
+
 /// Everything drawn in one picture. A value type: build it, hand it to Renderer::render.
 struct Scene {
   std::vector<Mesh> meshes;               ///< triangle meshes
@@ -102,6 +110,7 @@ struct Scene {
   std::vector<Segment> segments;          ///< line segments
   std::vector<Arrow> arrows;              ///< arrow glyphs
   std::vector<ParallelGripper> grippers;  ///< parallel-jaw hand glyphs
+  std::vector<Box> boxes;                 ///< solid boxes
   std::vector<Point> points;              ///< fixed-size dots
 };
 

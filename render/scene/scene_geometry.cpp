@@ -247,6 +247,16 @@ void appendGripper(const ParallelGripper& gripper, size_t index, SceneGeometry& 
   }
 }
 
+void appendBox(const Box& box, size_t index, SceneGeometry& out) {
+  const std::string name = "box " + std::to_string(index);
+  checkFinite(box.center, name);
+  if (!box.axes.allFinite() || !box.half_extents.allFinite() ||
+      (box.half_extents.array() < 0).any())
+    throw std::invalid_argument(name + ": axes and half extents must be finite, extents >= 0");
+  const Eigen::Matrix3d linear = box.axes * (2.0 * box.half_extents).asDiagonal();
+  out.glyphs[kGlyphBox].push_back(makeInstance(linear, box.center, box.color));
+}
+
 void appendPoint(const Point& point, size_t index, SceneGeometry& out) {
   const std::string name = "point " + std::to_string(index);
   checkFinite(point.position, name);
@@ -264,6 +274,7 @@ SceneGeometry buildSceneGeometry(const Scene& scene) {
   for (size_t i = 0; i < scene.segments.size(); ++i) appendSegment(scene.segments[i], i, out);
   for (size_t i = 0; i < scene.arrows.size(); ++i) appendArrow(scene.arrows[i], i, out);
   for (size_t i = 0; i < scene.grippers.size(); ++i) appendGripper(scene.grippers[i], i, out);
+  for (size_t i = 0; i < scene.boxes.size(); ++i) appendBox(scene.boxes[i], i, out);
   for (size_t i = 0; i < scene.points.size(); ++i) appendPoint(scene.points[i], i, out);
   return out;
 }
