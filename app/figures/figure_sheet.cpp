@@ -241,7 +241,16 @@ cv::Mat FigureRenderer::renderPanel(const Panel& panel, int size, double text_px
   for (const std::string& warning : panel.warnings)
     for (const std::string& l : wrap(text, warning, style, size - 2 * pad))
       lines.push_back({l, kWarningText});
-  const int max_lines = std::max(1, static_cast<int>(0.38 * size) / line_height - rows);
+  // Views keep one frame in every panel (one camera per object, fitted to the same image
+  // size): the colour bar's column stays free whether or not the panel has a bar, and the notes
+  // get kNotesShare of the panel, no more and no less, so that 01's and 02's objects coincide
+  // at every type size (the overview's large type made 02's notes push its view up). The column
+  // has room for tick labels such as "0.100 (1.6 sp)" when the type is large for the panel.
+  constexpr double kNotesShare = 0.28;
+  const bool views = !panel.table && !panel.views.empty();
+  const double notes_share = views ? kNotesShare : 0.38;
+  const int max_lines =
+      std::max(1, static_cast<int>((notes_share * size - 2 * pad) / line_height) - rows);
   if (static_cast<int>(lines.size()) > max_lines) {
     const size_t dropped = lines.size() - static_cast<size_t>(max_lines - 1);
     lines.resize(static_cast<size_t>(max_lines - 1));
@@ -250,12 +259,6 @@ cv::Mat FigureRenderer::renderPanel(const Panel& panel, int size, double text_px
   const int block = (rows + static_cast<int>(lines.size())) * line_height;
   const int bottom = block > 0 ? block + 2 * pad : 0;
 
-  // Views keep one frame in every panel (one camera per object, fitted to the same image
-  // size): the colour bar's column stays free whether or not the panel has a bar, and the notes
-  // get at least kNotesShare of the panel, so that 01's and 02's objects coincide. The column
-  // has room for tick labels such as "0.100 (1.6 sp)" when the type is large for the panel.
-  constexpr double kNotesShare = 0.26;
-  const bool views = !panel.table && !panel.views.empty();
   const int bar_width = panel.color_bar || views
                             ? static_cast<int>(std::lround(std::max(0.15 * size, 8.0 * text_px)))
                             : 0;

@@ -11,6 +11,7 @@
 #include "app/figures/figure_style.h"
 #include "app/figures/fit_truth.h"
 #include "app/figures/object_display.h"
+#include "app/figures/overview_sheet.h"
 #include "app/figures/sheet_panels.h"
 #include "app/figures/view_axes.h"
 #include "app/pipeline/analysis.h"
@@ -209,25 +210,31 @@ TEST(ModelPanel, FramedAsTheInputPanel) {
     EXPECT_LE(std::abs(a.br().x - b.br().x), tolerance) << c->analysis.mesh_path;
     EXPECT_LE(std::abs(a.br().y - b.br().y), tolerance) << c->analysis.mesh_path;
     EXPECT_GE(std::max(a.width, a.height), 0.6 * kSize) << c->analysis.mesh_path;
-    // The same in the panels as the sheet draws them: views of one size whatever the colour
-    // bar and the notes (02 has a bar and more notes than 01).
-    constexpr int kPanel = 512;
-    const cv::Mat input_panel =
-        figureRenderer().renderPanel(inputPanel(c->analysis, c->display), kPanel);
-    const cv::Mat model_panel =
-        figureRenderer().renderPanel(modelPanel(c->analysis, c->display), kPanel);
-    const int title = input_panel.rows - kPanel;
-    ASSERT_EQ(model_panel.rows - kPanel, title);
-    // The views' region: under the title, left of the bar's column, above the notes.
-    const cv::Rect views(0, title, static_cast<int>(0.84 * kPanel),
-                         static_cast<int>(0.72 * kPanel));
-    const cv::Rect pa = silhouette(input_panel(views)), pb = silhouette(model_panel(views));
-    const double panel_tolerance = 0.02 * kPanel;
-    EXPECT_LE(std::abs(pa.x - pb.x), panel_tolerance) << c->analysis.mesh_path;
-    EXPECT_LE(std::abs(pa.y - pb.y), panel_tolerance) << c->analysis.mesh_path;
-    EXPECT_LE(std::abs(pa.br().x - pb.br().x), panel_tolerance) << c->analysis.mesh_path;
-    EXPECT_LE(std::abs(pa.br().y - pb.br().y), panel_tolerance) << c->analysis.mesh_path;
-    EXPECT_GE(std::max(pa.width, pa.height), 0.6 * kPanel) << c->analysis.mesh_path;
+    // The same in the panels as the sheet draws them (512 px, its type) and as the overview
+    // does (a third of 1920 px, its 20 px type): views of one size whatever the colour bar and
+    // the notes (02 has a bar and more notes than 01).
+    const OverviewLayout overview;
+    for (const auto& [size, text_px] :
+         {std::pair(512, 0.0), std::pair(overview.width / overview.columns, overview.text_px)}) {
+      const cv::Mat input_panel =
+          figureRenderer().renderPanel(inputPanel(c->analysis, c->display), size, text_px);
+      const cv::Mat model_panel =
+          figureRenderer().renderPanel(modelPanel(c->analysis, c->display), size, text_px);
+      const int title = input_panel.rows - size;
+      ASSERT_EQ(model_panel.rows - size, title);
+      // The views' region: under the title, left of the bar's column (wider for large type;
+      // its title's anti-aliasing reaches a pixel or two left of it), above the notes.
+      const int bar = static_cast<int>(std::lround(std::max(0.15 * size, 8.0 * text_px)));
+      const cv::Rect views(0, title, size - bar - 4, static_cast<int>(0.72 * size));
+      const cv::Rect pa = silhouette(input_panel(views)), pb = silhouette(model_panel(views));
+      const double panel_tolerance = 0.02 * size;
+      const std::string what = c->analysis.mesh_path + " at " + std::to_string(size) + " px";
+      EXPECT_LE(std::abs(pa.x - pb.x), panel_tolerance) << what;
+      EXPECT_LE(std::abs(pa.y - pb.y), panel_tolerance) << what;
+      EXPECT_LE(std::abs(pa.br().x - pb.br().x), panel_tolerance) << what;
+      EXPECT_LE(std::abs(pa.br().y - pb.br().y), panel_tolerance) << what;
+      EXPECT_GE(std::max(pa.width, pa.height), 0.6 * size) << what;
+    }
   }
 }
 
