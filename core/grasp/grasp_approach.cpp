@@ -177,7 +177,6 @@ GraspApproach ApproachSearch::find(const Eigen::Vector3d& p, const Eigen::Vector
 
   // Each part's triangles come from the box tree, posed, within the clearance cap.
   const double cap = options_.clearance_cap;
-  const TriangleMesh& mesh = surface_.mesh();
   std::vector<int> ids;
   std::array<std::vector<Triangle>, 3> near;  // per part, in G
   std::vector<Triangle> near_sweep;
@@ -186,15 +185,7 @@ GraspApproach ApproachSearch::find(const Eigen::Vector3d& p, const Eigen::Vector
     const Eigen::Matrix4d pose = poseOf(x, z, centre);
     const Eigen::Matrix3d R = pose.block<3, 3>(0, 0);
     auto gather = [&](const AxisBox& box, std::vector<Triangle>& into) {
-      ids.clear();
-      tree_.query(box, R, centre, ids);
-      into.clear();
-      for (int t : ids) {
-        Triangle tri;
-        for (int k = 0; k < 3; ++k)
-          tri[k] = R.transpose() * (mesh.vertices.row(mesh.triangles(t, k)).transpose() - centre);
-        into.push_back(tri);
-      }
+      trianglesInBox(box, R, centre, ids, into);
     };
     auto world = [&](const Eigen::Vector3d& p_G) -> Eigen::Vector3d { return R * p_G + centre; };
     // Collisions first, part by part, on the triangles in each box; then the clearance, on
@@ -251,27 +242,33 @@ GraspApproach ApproachSearch::find(const Eigen::Vector3d& p, const Eigen::Vector
   return best;
 }
 
+void ApproachSearch::trianglesInBox(const AxisBox& box, const Eigen::Matrix3d& R,
+                                    const Eigen::Vector3d& origin, std::vector<int>& ids,
+                                    std::vector<Triangle>& into) const {
+  const TriangleMesh& mesh = surface_.mesh();
+  ids.clear();
+  tree_.query(box, R, origin, ids);
+  into.clear();
+  for (int t : ids) {
+    Triangle tri;
+    for (int k = 0; k < 3; ++k)
+      tri[k] = R.transpose() * (mesh.vertices.row(mesh.triangles(t, k)).transpose() - origin);
+    into.push_back(tri);
+  }
+}
+
 PoseCollision ApproachSearch::check(const Eigen::Matrix4d& pose, double opening) const {
   const std::array<AxisBox, 3> parts = gripperBoxes(gripper_, opening);
   const Eigen::Matrix3d R = pose.block<3, 3>(0, 0);
   const Eigen::Vector3d origin = pose.block<3, 1>(0, 3);
   const double cap = options_.clearance_cap;
-  const TriangleMesh& mesh = surface_.mesh();
   PoseCollision r;
   r.clearance = cap;
   std::array<bool*, 3> hit{&r.finger_p, &r.finger_q, &r.palm};
   std::vector<int> ids;
   std::vector<Triangle> in_G;
   auto gather = [&](const AxisBox& box) {
-    ids.clear();
-    tree_.query(box, R, origin, ids);
-    in_G.clear();
-    for (int t : ids) {
-      Triangle tri;
-      for (int j = 0; j < 3; ++j)
-        tri[j] = R.transpose() * (mesh.vertices.row(mesh.triangles(t, j)).transpose() - origin);
-      in_G.push_back(tri);
-    }
+    trianglesInBox(box, R, origin, ids, in_G);
     return std::cref(in_G);
   };
   for (int k = 0; k < 3; ++k)

@@ -85,6 +85,11 @@ class ApproachSearch {
   const ApproachOptions& options() const { return options_; }
 
  private:
+  /// The mesh's triangles that may meet `box` (in G, posed by R and origin), moved into G;
+  /// `ids` is scratch, kept by the caller so that the hot loop does not allocate.
+  void trianglesInBox(const AxisBox& box, const Eigen::Matrix3d& R, const Eigen::Vector3d& origin,
+                      std::vector<int>& ids,
+                      std::vector<std::array<Eigen::Vector3d, 3>>& into) const;
   std::vector<AxisBox> padSweeps(const Eigen::Vector3d& p, const Eigen::Vector3d& q,
                                  double opening) const;
   const SurfaceQuery& surface_;
